@@ -1,0 +1,53 @@
+#include "command_support.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "clumpflow/core/input_error.hpp"
+#include "clumpflow/core/number_parsing.hpp"
+
+namespace clumpflow::app {
+
+Eigen::Vector3d parse_direction(const std::string& option, const std::string& text) {
+  const auto values = parse_double_list(text);
+  if (!values || values->size() != 3) throw_input_error(option, "", text, "three finite numbers 'X,Y,Z'");
+  const Eigen::Vector3d direction((*values)[0], (*values)[1], (*values)[2]);
+  if (direction.norm() == 0.0) throw_input_error(option, "", text, "a non-zero direction");
+  return direction;
+}
+
+std::vector<double> parse_range_or_list(const std::string& option, const std::string& text) {
+  if (text.find(':') == std::string::npos) {
+    const auto values = parse_double_list(text);
+    if (!values || values->empty()) throw_input_error(option, "", text, "a list of numbers 'a,b,c' or a range 'start:stop:step'");
+    return *values;
+  }
+  const auto parts = parse_double_list(text, ':');
+  if (!parts || parts->size() != 3) throw_input_error(option, "", text, "a range 'start:stop:step'");
+  const double start = (*parts)[0], stop = (*parts)[1], step = (*parts)[2];
+  if (!(step > 0.0) || stop < start) throw_input_error(option, "", text, "start <= stop and step > 0");
+  const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
+  if (count > 100000) throw_input_error(option, "", text, "at most 100000 values");
+  std::vector<double> values;
+  for (int k = 0; k < static_cast<int>(count); ++k) values.push_back(start + k * step);
+  return values;
+}
+
+double require_positive(const std::string& option, double value) {
+  if (!std::isfinite(value) || value <= 0.0) throw_input_error(option, "", fmt::format("{}", value), "a finite number > 0");
+  return value;
+}
+
+nlohmann::json to_json(const Eigen::Vector3d& vector) { return nlohmann::json::array({vector.x(), vector.y(), vector.z()}); }
+
+nlohmann::json to_json(const Eigen::Matrix3d& matrix) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (int i = 0; i < 3; ++i) rows.push_back({matrix(i, 0), matrix(i, 1), matrix(i, 2)});
+  return rows;
+}
+
+void print_json(const nlohmann::json& document) { std::cout << document.dump(2) << '\n'; }
+
+}  // namespace clumpflow::app

@@ -1,0 +1,21 @@
+#pragma once
+/// @brief Each command registers its CLI11 subcommand and the action run when it is chosen.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace clumpflow::app {
+
+using CommandAction = std::function<int()>;
+
+struct Command {
+  CLI::App* subcommand = nullptr;  ///< chosen when subcommand->parsed()
+  CommandAction action;
+};
+
+/// `clumpflow clump info FILE [--json]`
+Command register_clump_info(CLI::App& clump);
+
+/// `clumpflow drag FILE --re RE (--angle DEG | --dir X,Y,Z) ...` and its sweep form
+Command register_drag(CLI::App& app);
+
+}  // namespace clumpflow::app

@@ -1,0 +1,61 @@
+#pragma once
+/// @brief Multi-sphere clump generators: shape + requested sphere count N -> Clump with exactly N
+/// spheres, deterministic (no random numbers; fixed grids). Methods (docs/shapes.md says why):
+///  - sphere: the sphere itself (N must be 1).
+///  - axial chain (prolate spheroid, cylinder with L >= D, frustum with L >= max(D1, D2)): N centres
+///    equally spaced on the x axis, radii inscribed (distance to the surface) times one common scale
+///    k matching the clump volume to the shape volume; the ends of the chain are placed to
+///    minimise the symmetric-difference volume |shape xor clump| (exact 1-D integrals, the bodies
+///    are solids of revolution).
+///  - ring (torus): N spheres of the tube radius with centres equally spaced on the ring
+///    (LIGGGHTS' 12-sphere torus), radii times k to match the volume.
+///  - greedy fill (oblate spheroid, cylinder with L < D, flat frustum, cuboid, mesh, or on request
+///    any shape): candidate centres on a grid inside the body with inscribed radii; N of them chosen
+///    greedily, each maximising the newly covered volume counted on a fixed interior sample grid
+///    (lazy greedy, exact); then radii times k to match the volume.
+/// Volume matching: k by bisection on compute_mass_properties (chain: on the exact axial union
+/// volume, the same quantity); |V_clump/V_shape - 1| <= volume_tolerance. With matching off the
+/// spheres are inscribed (inside the shape, k = 1).
+#include <string>
+
+#include "clumpflow/geometry/clump.hpp"
+#include "clumpflow/geometry/shapes/shape.hpp"
+
+namespace clumpflow::geometry {
+
+enum class ClumpMethod { automatic, single_sphere, axial_chain, ring, greedy_fill };
+
+/// "automatic", "single_sphere", "axial_chain", "ring", "greedy_fill".
+[[nodiscard]] std::string method_name(ClumpMethod method);
+
+struct GeneratorOptions {
+  ClumpMethod method = ClumpMethod::automatic;  ///< automatic: the per-shape choice above
+  bool match_volume = true;                     ///< scale all radii by one k so V_clump = V_shape
+  double volume_tolerance = 1e-6;               ///< relative, for the matching
+  /// greedy fill: candidate centres on a grid with this many cells along the longest box side.
+  int candidate_resolution = 40;
+  /// greedy fill: interior sample points (coverage measure) on a grid with this many cells along
+  /// the longest side. Coverage of a sphere is counted to +-1 sample, i.e. ~(L/resolution)^3.
+  int sample_resolution = 64;
+};
+
+struct GeneratedClump {
+  Clump clump;                 ///< exactly N spheres, in the shape's frame
+  ClumpMethod method = ClumpMethod::automatic;  ///< the method actually used
+  double radius_scale = 1.0;   ///< k: radius_i = k * inscribed radius_i (1 when matching is off)
+  /// axial chain: symmetric-difference volume |shape xor clump| / V_shape (exact 1-D integral);
+  /// greedy fill: uncovered fraction of the interior samples before scaling; torus, sphere: NaN.
+  double shape_mismatch = 0.0;
+};
+
+/// The clump for `shape` with exactly `sphere_count` spheres. Throws InputError (source "--spheres"
+/// or the shape) for N < 1, N != 1 for a sphere, a method the shape does not support (axial chain
+/// needs a solid of revolution, ring needs a torus), or N larger than the greedy fill can place
+/// distinct spheres for at the chosen resolution.
+[[nodiscard]] GeneratedClump generate_clump(const Shape& shape, int sphere_count,
+                                            const GeneratorOptions& options = {});
+
+/// The method `automatic` picks for `shape`.
+[[nodiscard]] ClumpMethod automatic_method(const Shape& shape);
+
+}  // namespace clumpflow::geometry

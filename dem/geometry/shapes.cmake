@@ -1,0 +1,10 @@
+# Shape generators of the geometry target: analytic shapes, triangle meshes, clump generators and
+# fit reports (docs/shapes.md). CGAL is used only by src/shapes/triangle_mesh.cpp and stays private.
+target_sources(clumpflow_geometry PRIVATE
+  src/shapes/shape.cpp
+  src/shapes/axial_chain.cpp
+  src/shapes/triangle_mesh.cpp
+  src/shapes/generator.cpp
+  src/shapes/fit_report.cpp
+)
+target_link_libraries(clumpflow_geometry PRIVATE CGAL::CGAL)

@@ -1,0 +1,36 @@
+#include "clumpflow/drag_report/clump_description.hpp"
+
+#include <stdexcept>
+
+#include "clumpflow/geometry/projection.hpp"
+
+namespace clumpflow::drag_report {
+
+ClumpDescription describe_clump(const geometry::Clump& clump) {
+  ClumpDescription description;
+  description.clump = clump;
+  description.mass = geometry::compute_mass_properties(clump);
+  description.surface = geometry::compute_surface(clump);
+  description.sphericity = geometry::sphericity(description.mass.volume_equivalent_diameter, description.surface.union_area);
+  return description;
+}
+
+DirectionDescription describe_direction(const ClumpDescription& clump, const Eigen::Vector3d& direction,
+                                        geometry::ShadowingVariant variant) {
+  const double norm = direction.norm();
+  if (!(norm > 0.0) || !std::isfinite(norm)) throw std::invalid_argument("flow direction must be finite and non-zero");
+  DirectionDescription result;
+  result.direction = direction / norm;
+  const auto factors = geometry::compute_shape_factors(clump.clump, result.direction, clump.mass.volume_equivalent_diameter,
+                                                       clump.surface.union_area);
+  result.projected_area = factors.projected_area;
+  result.longitudinal_area = factors.longitudinal_area;
+  result.shape = {factors.sphericity, factors.crosswise_sphericity, factors.lengthwise_sphericity};
+  geometry::ShadowingOptions options;
+  options.variant = variant;
+  result.shadowing = geometry::compute_shadowing(clump.clump, result.direction, options);
+  result.streamwise_positions = geometry::streamwise_positions(clump.clump, result.direction);
+  return result;
+}
+
+}  // namespace clumpflow::drag_report

@@ -1,0 +1,42 @@
+#include "cli_runner.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace clumpflow::test {
+
+CommandResult run_clumpflow(const std::string& arguments) {
+  const auto err_path = std::filesystem::temp_directory_path() / ("clumpflow_cli_err_" + std::to_string(::getpid()));
+  const std::string command = std::string(CLUMPFLOW_BINARY) + " " + arguments + " 2>" + err_path.string();
+  CommandResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return result;
+  std::array<char, 4096> buffer{};
+  std::size_t count = 0;
+  while ((count = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.out.append(buffer.data(), count);
+  const int status = ::pclose(pipe);
+  result.exit_status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream err(err_path);
+  std::stringstream content;
+  content << err.rdbuf();
+  result.err = content.str();
+  std::filesystem::remove(err_path);
+  return result;
+}
+
+std::string make_temp_directory(const std::string& stem) {
+  const auto path = std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(path);
+  std::filesystem::create_directories(path);
+  return path.string();
+}
+
+std::string source_path(const std::string& relative) { return std::string(CLUMPFLOW_SOURCE_DIR) + "/" + relative; }
+
+}  // namespace clumpflow::test
