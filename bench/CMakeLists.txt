@@ -1,3 +1,6 @@
 # Benchmarks print figures; they are never tests. Run: build/bench/geometry_benchmark, build/bench/drag_benchmark.
 add_executable(geometry_benchmark geometry_benchmark.cpp benchmark_clumps.cpp)
 target_link_libraries(geometry_benchmark PRIVATE clumpflow::options clumpflow::geometry benchmark::benchmark)
+
+add_executable(drag_benchmark drag_benchmark.cpp)
+target_link_libraries(drag_benchmark PRIVATE clumpflow::options clumpflow::drag benchmark::benchmark)

@@ -103,7 +103,7 @@ TEST(AnalyticShapes, CuboidProjectedAreaEqualsHullOfItsVertices) {
   const double a = 2.0, b = 0.7, c = 0.3;
   std::vector<Eigen::Vector3d> corners;
   for (int k = 0; k < 8; ++k) corners.emplace_back((k & 1 ? a : -a) / 2, (k & 2 ? b : -b) / 2, (k & 4 ? c : -c) / 2);
-  for (const Eigen::Vector3d e : {Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(-0.2, 1, 0.1), Eigen::Vector3d(0, 0, 1)}) {
+  for (const Eigen::Vector3d& e : {Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(-0.2, 1, 0.1), Eigen::Vector3d(0, 0, 1)}) {
     EXPECT_NEAR(cg::shape_projected_area(cg::Cuboid{a, b, c}, e), projected_hull_area(corners, e), 1e-13);
   }
 }
@@ -165,7 +165,9 @@ TEST(AnalyticShapes, CylinderAndFrustumProjectedAreasEqualRimHulls) {
       const double hull = projected_hull_area(rims, e);
       EXPECT_NEAR(cg::shape_projected_area(cg::TruncatedCone{c.d1, c.d2, c.length}, e) / hull, 1.0, 1e-6)
           << c.d1 << " " << c.d2 << " " << c.length << " at " << angle;
-      if (c.d1 == c.d2) EXPECT_NEAR(cg::shape_projected_area(cg::Cylinder{c.d1, c.length}, e) / hull, 1.0, 1e-6);
+      if (c.d1 == c.d2) {
+        EXPECT_NEAR(cg::shape_projected_area(cg::Cylinder{c.d1, c.length}, e) / hull, 1.0, 1e-6);
+      }
     }
   }
   // Axis-aligned closed forms: end-on pi max(R)^2, broadside (R1 + R2) L.
@@ -200,13 +202,13 @@ TEST(AnalyticShapes, TorusClosedFormsEndOnAndBroadside) {
 namespace {
 
 /// Area within r of the ellipse (semi-axes a along u, b along w): strips across w, each the union of
-/// the chords of 20000 disks centred on the ellipse. Disks miss at most depth delta^2 / (8 r)
-/// between neighbours (delta = chord spacing), and the strip midpoint rule errs near the tangent
-/// points as h^(3/2); at 4000 strips both stay below 3e-4 relative (checked by halving the strips).
-double tube_area_by_strips(double a, double b, double r, int strips) {
-  const int disks = 20000;
+/// the chords of `disks` disks centred on the ellipse. With 4000 disks and 2000 strips this was
+/// measured against 40000 disks and 20000 strips at the six angles used below: relative
+/// differences <= 8e-6 (scallops between disks and the strip rule near tangent points).
+double tube_area_by_strips(double a, double b, double r, int disks, int strips) {
   std::vector<Eigen::Vector2d> centres;
   for (int i = 0; i < disks; ++i) centres.emplace_back(a * std::cos(2 * pi * i / disks), b * std::sin(2 * pi * i / disks));
+  std::sort(centres.begin(), centres.end(), [](const auto& p, const auto& q) { return p.y() < q.y(); });
   const double top = b + r;
   const double h = 2 * top / strips;
   double area = 0.0;
@@ -214,11 +216,11 @@ double tube_area_by_strips(double a, double b, double r, int strips) {
   for (int s = 0; s < strips; ++s) {
     const double y = -top + (s + 0.5) * h;
     chords.clear();
-    for (const auto& c : centres) {
-      const double dy = y - c.y();
-      if (std::abs(dy) >= r) continue;
+    auto it = std::lower_bound(centres.begin(), centres.end(), y - r, [](const auto& p, double v) { return p.y() < v; });
+    for (; it != centres.end() && it->y() < y + r; ++it) {
+      const double dy = y - it->y();
       const double half = std::sqrt(r * r - dy * dy);
-      chords.emplace_back(c.x() - half, c.x() + half);
+      chords.emplace_back(it->x() - half, it->x() + half);
     }
     std::sort(chords.begin(), chords.end());
     double length = 0.0, lo = -INFINITY, hi = -INFINITY;
@@ -245,8 +247,8 @@ TEST(AnalyticShapes, TorusShadowAtIntermediateAnglesMatchesStripIntegration) {
   const cg::Torus torus{3.0, 1.0};
   for (const double degrees : {20.0, 50.0, 60.0, 65.0, 75.0, 88.0}) {
     const double c = std::cos(degrees * pi / 180);
-    const double strips = tube_area_by_strips(3.0, 3.0 * c, 1.0, 4000);
-    EXPECT_NEAR(cg::torus_projected_area(torus, c) / strips, 1.0, 5e-4) << degrees;
+    const double strips = tube_area_by_strips(3.0, 3.0 * c, 1.0, 4000, 2000);
+    EXPECT_NEAR(cg::torus_projected_area(torus, c) / strips, 1.0, 1e-4) << degrees;  // 10x the measured 8e-6
   }
 }
 

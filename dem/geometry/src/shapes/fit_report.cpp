@@ -21,6 +21,18 @@ bool clump_contains(const Clump& clump, const Eigen::Vector3d& p) {
                      [&](const Sphere& s) { return (p - s.centre).squaredNorm() <= s.radius * s.radius; });
 }
 
+/// Van der Corput radical inverse of `index` in `base`, in [0, 1).
+double radical_inverse(std::size_t index, std::size_t base) {
+  double result = 0.0;
+  double scale = 1.0 / static_cast<double>(base);
+  while (index > 0) {
+    result += static_cast<double>(index % base) * scale;
+    index /= base;
+    scale /= static_cast<double>(base);
+  }
+  return result;
+}
+
 }  // namespace
 
 Eigen::Vector3d flow_direction(double angle_degrees) {
@@ -57,35 +69,28 @@ FitReport compute_fit_report(const Shape& shape, const Clump& clump, const FitOp
     report.protruding_fraction = std::numeric_limits<double>::quiet_NaN();
     return report;
   }
-  // Midpoint-rule estimate of |shape \ clump| and |clump \ shape| on a cell-centred grid over the
-  // joint bounding box.
+  // Quasi-Monte Carlo estimate of |shape \ clump| and |clump \ shape|: resolution^3 Halton points
+  // (bases 2, 3, 5) over the joint bounding box. A regular grid would alias with faces parallel to
+  // the box (errors of order one spacing); Halton points have discrepancy ~ (log M)^3 / M.
   Eigen::AlignedBox3d box = shape_bounding_box(shape);
   for (const Sphere& s : clump.spheres) {
     box.extend(Eigen::Vector3d(s.centre.array() - s.radius));
     box.extend(Eigen::Vector3d(s.centre.array() + s.radius));
   }
   const Eigen::Vector3d sides = box.sizes();
-  const double spacing = sides.maxCoeff() / options.sample_resolution;
-  std::array<int, 3> cells{};
-  Eigen::Vector3d step;
-  for (int axis = 0; axis < 3; ++axis) {
-    cells[static_cast<std::size_t>(axis)] = std::max(1, static_cast<int>(std::ceil(sides[axis] / spacing)));
-    step[axis] = sides[axis] / cells[static_cast<std::size_t>(axis)];
-  }
+  const auto count = static_cast<std::size_t>(options.sample_resolution) * static_cast<std::size_t>(options.sample_resolution) *
+                     static_cast<std::size_t>(options.sample_resolution);
   std::size_t uncovered = 0;
   std::size_t protruding = 0;
-  for (int k = 0; k < cells[2]; ++k) {
-    for (int j = 0; j < cells[1]; ++j) {
-      for (int i = 0; i < cells[0]; ++i) {
-        const Eigen::Vector3d p = box.min() + Eigen::Vector3d((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z());
-        const bool in_clump = clump_contains(clump, p);
-        const bool in_shape = shape_contains(shape, p);
-        if (in_shape && !in_clump) ++uncovered;
-        if (in_clump && !in_shape) ++protruding;
-      }
-    }
+  for (std::size_t index = 1; index <= count; ++index) {
+    const Eigen::Vector3d unit(radical_inverse(index, 2), radical_inverse(index, 3), radical_inverse(index, 5));
+    const Eigen::Vector3d p = box.min() + Eigen::Vector3d(unit.cwiseProduct(sides));
+    const bool in_clump = clump_contains(clump, p);
+    const bool in_shape = shape_contains(shape, p);
+    if (in_shape && !in_clump) ++uncovered;
+    if (in_clump && !in_shape) ++protruding;
   }
-  const double cell_volume = step.prod();
+  const double cell_volume = sides.prod() / static_cast<double>(count);
   report.uncovered_fraction = static_cast<double>(uncovered) * cell_volume / report.shape_volume;
   report.protruding_fraction = static_cast<double>(protruding) * cell_volume / report.shape_volume;
   return report;

@@ -187,7 +187,10 @@ class ChainBuilder {
     ChainCandidate result;
     result.spheres.resize(static_cast<std::size_t>(count_));
     for (int i = 0; i < count_; ++i) {
-      const double x = count_ == 1 ? p : p + (q - p) * static_cast<double>(i) / static_cast<double>(count_ - 1);
+      // centre m + h (2i - (N-1)) / (N-1): exactly mirror-symmetric when m = 0
+      const double x = count_ == 1 ? p
+                                   : 0.5 * (p + q) + 0.5 * (q - p) * static_cast<double>(2 * i - (count_ - 1)) /
+                                                         static_cast<double>(count_ - 1);
       const double radius = shape_distance_to_surface(shape_, Eigen::Vector3d(x, 0.0, 0.0));
       if (!(radius > 1e-9 * length()) || !shape_contains(shape_, Eigen::Vector3d(x, 0.0, 0.0))) return result;
       result.spheres[static_cast<std::size_t>(i)] = {x, radius};
@@ -363,26 +366,26 @@ GeneratedClump make_ring(const Shape& shape, int count, const GeneratorOptions& 
 // Greedy fill. Samples and candidates live on regular grids over the bounding box.
 
 struct Grid {
-  Eigen::Vector3d origin;  ///< centre of cell (0, 0, 0)
+  Eigen::Vector3d middle;  ///< centre of the box
+  Eigen::Vector3d origin;  ///< centre of cell (0, 0, 0), for index ranges
   Eigen::Vector3d spacing;
   std::array<int, 3> cells{};
 
-  [[nodiscard]] std::size_t size() const {
-    return static_cast<std::size_t>(cells[0]) * static_cast<std::size_t>(cells[1]) * static_cast<std::size_t>(cells[2]);
-  }
-  [[nodiscard]] std::size_t index(int i, int j, int k) const {
-    return (static_cast<std::size_t>(k) * static_cast<std::size_t>(cells[1]) + static_cast<std::size_t>(j)) *
-               static_cast<std::size_t>(cells[0]) +
-           static_cast<std::size_t>(i);
+  /// Coordinate of cell index i along `axis`, measured from the middle so that mirror-image cells
+  /// have exactly opposite offsets (symmetric bodies give symmetric clumps).
+  [[nodiscard]] double coordinate(int axis, int i) const {
+    const auto a = static_cast<std::size_t>(axis);
+    return middle[axis] + (i - 0.5 * (cells[a] - 1)) * spacing[axis];
   }
   [[nodiscard]] Eigen::Vector3d point(int i, int j, int k) const {
-    return origin + Eigen::Vector3d(i * spacing.x(), j * spacing.y(), k * spacing.z());
+    return {coordinate(0, i), coordinate(1, j), coordinate(2, k)};
   }
 };
 
-/// Cell-centred grid with spacing about `target_spacing` (at least `minimum_cells` across the
-/// thinnest side, at most `maximum_cells` in all).
-Grid make_grid(const Eigen::AlignedBox3d& box, int resolution, int minimum_cells, double maximum_cells) {
+/// Cell-centred grid with about `resolution` cells along the longest side (at least `minimum_cells`
+/// across the thinnest side, at most `maximum_cells` in all); `odd` makes every count odd so that
+/// one point sits at the box centre (the centre of symmetric bodies).
+Grid make_grid(const Eigen::AlignedBox3d& box, int resolution, int minimum_cells, double maximum_cells, bool odd) {
   const Eigen::Vector3d sides = box.sizes();
   double spacing = std::min(sides.maxCoeff() / resolution, sides.minCoeff() / minimum_cells);
   const double total = sides.prod() / (spacing * spacing * spacing);
@@ -391,9 +394,11 @@ Grid make_grid(const Eigen::AlignedBox3d& box, int resolution, int minimum_cells
   for (int axis = 0; axis < 3; ++axis) {
     const auto a = static_cast<std::size_t>(axis);
     grid.cells[a] = std::max(1, static_cast<int>(std::ceil(sides[axis] / spacing - 1e-9)));
+    if (odd && grid.cells[a] % 2 == 0) ++grid.cells[a];
     grid.spacing[axis] = sides[axis] / grid.cells[a];
     grid.origin[axis] = box.min()[axis] + 0.5 * grid.spacing[axis];
   }
+  grid.middle = box.center();
   return grid;
 }
 
@@ -407,8 +412,8 @@ class GreedyFill {
  public:
   GreedyFill(const Shape& shape, const GeneratorOptions& options) : shape_(shape) {
     const Eigen::AlignedBox3d box = shape_bounding_box(shape);
-    samples_ = make_grid(box, std::max(4, options.sample_resolution), 12, 8e6);
-    const Grid candidates = make_grid(box, std::max(4, options.candidate_resolution), 8, 4e5);
+    samples_ = make_grid(box, std::max(4, options.sample_resolution), 12, 8e6, false);
+    const Grid candidates = make_grid(box, std::max(4, options.candidate_resolution), 8, 4e5, true);
     words_per_row_ = (static_cast<std::size_t>(samples_.cells[0]) + 63) / 64;
     open_.assign(static_cast<std::size_t>(samples_.cells[1]) * static_cast<std::size_t>(samples_.cells[2]) * words_per_row_, 0);
     for (int k = 0; k < samples_.cells[2]; ++k) {
@@ -500,9 +505,9 @@ class GreedyFill {
     const int j_last = std::min(samples_.cells[1] - 1, static_cast<int>(std::floor((c.y() + r - o.y()) / h.y())));
     std::size_t count = 0;
     for (int k = k_first; k <= k_last; ++k) {
-      const double dz = o.z() + k * h.z() - c.z();
+      const double dz = samples_.coordinate(2, k) - c.z();
       for (int j = j_first; j <= j_last; ++j) {
-        const double dy = o.y() + j * h.y() - c.y();
+        const double dy = samples_.coordinate(1, j) - c.y();
         const double half_squared = r * r - dy * dy - dz * dz;
         if (half_squared < 0.0) continue;
         const double half = std::sqrt(half_squared);
@@ -614,6 +619,29 @@ GeneratedClump generate_clump(const Shape& shape, int sphere_count, const Genera
         throw_input_error("--method", "", method_name(method),
                           fmt::format("axial_chain, ring or greedy_fill for {} (single_sphere is for spheres)", description));
     }
+  }
+  if (result.radius_scale > 1.3) {
+    result.warnings.push_back(fmt::format(
+        "radius scale k = {:.3g} > 1.3 to match the volume: the clump reaches well beyond the shape; use more "
+        "spheres or switch volume matching off",
+        result.radius_scale));
+  }
+  std::size_t swallowed = 0;
+  for (std::size_t i = 0; i < result.clump.spheres.size(); ++i) {
+    const auto& inner = result.clump.spheres[i];
+    for (std::size_t j = 0; j < result.clump.spheres.size(); ++j) {
+      const auto& outer = result.clump.spheres[j];
+      if (j != i && (inner.centre - outer.centre).norm() + inner.radius <= outer.radius * (1 + 1e-12) &&
+          (inner.radius < outer.radius || i > j)) {
+        ++swallowed;
+        break;
+      }
+    }
+  }
+  if (swallowed > 0) {
+    result.warnings.push_back(fmt::format(
+        "{} of the {} spheres lie inside another sphere and add nothing: this shape is served as well by {} spheres",
+        swallowed, sphere_count, static_cast<std::size_t>(sphere_count) - swallowed));
   }
   result.clump.name = fmt::format("{} ({}, {} spheres{})", description, method_name(result.method), sphere_count,
                                   options.match_volume ? ", volume matched" : ", inscribed");

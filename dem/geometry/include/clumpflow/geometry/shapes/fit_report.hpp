@@ -1,7 +1,7 @@
 #pragma once
 /// @brief How well a clump matches the shape it approximates: relative errors of volume, surface
 /// area (union area of the clump vs S of the shape), projected area A_perp along given directions,
-/// both d_V, and the overlap of the two bodies estimated on a sample grid.
+/// both d_V, and the overlap of the two bodies estimated by quasi-Monte Carlo sampling.
 /// Relative errors are signed: (clump - shape) / shape.
 #include <Eigen/Core>
 #include <string>
@@ -34,7 +34,7 @@ struct FitReport {
   double shape_volume_equivalent_diameter = 0.0;  ///< m
   double clump_volume_equivalent_diameter = 0.0;  ///< d_V of the clump, m
   std::vector<ProjectedAreaFit> projected;        ///< one per requested direction
-  /// Sample-grid estimates (NaN if sample_resolution = 0): the fraction of the shape volume not
+  /// Quasi-Monte Carlo estimates (NaN if sample_resolution = 0): the fraction of the shape volume not
   /// covered by the clump, and the clump volume outside the shape over the shape volume.
   /// Their sum is |shape xor clump| / V_shape.
   double uncovered_fraction = 0.0;
@@ -44,8 +44,8 @@ struct FitReport {
 struct FitOptions {
   /// Directions for A_perp; empty = flow_direction(0) and flow_direction(90).
   std::vector<Eigen::Vector3d> directions;
-  /// Grid cells along the longest side of the joint bounding box for the overlap fractions
-  /// (error ~ surface/resolution, a few 1e-3 at 64); 0 switches them off.
+  /// resolution^3 Halton points in the joint bounding box for the overlap fractions (about 1e-3
+  /// of V_shape at 64, measured in the tests); 0 switches them off.
   int sample_resolution = 64;
 };
 

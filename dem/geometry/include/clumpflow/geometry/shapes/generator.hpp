@@ -17,6 +17,7 @@
 /// volume, the same quantity); |V_clump/V_shape - 1| <= volume_tolerance. With matching off the
 /// spheres are inscribed (inside the shape, k = 1).
 #include <string>
+#include <vector>
 
 #include "clumpflow/geometry/clump.hpp"
 #include "clumpflow/geometry/shapes/shape.hpp"
@@ -32,7 +33,8 @@ struct GeneratorOptions {
   ClumpMethod method = ClumpMethod::automatic;  ///< automatic: the per-shape choice above
   bool match_volume = true;                     ///< scale all radii by one k so V_clump = V_shape
   double volume_tolerance = 1e-6;               ///< relative, for the matching
-  /// greedy fill: candidate centres on a grid with this many cells along the longest box side.
+  /// greedy fill: candidate centres on a grid with this many cells along the longest box side
+  /// (odd counts per axis, so a symmetric body's centre is a candidate).
   int candidate_resolution = 40;
   /// greedy fill: interior sample points (coverage measure) on a grid with this many cells along
   /// the longest side. Coverage of a sphere is counted to +-1 sample, i.e. ~(L/resolution)^3.
@@ -46,6 +48,10 @@ struct GeneratedClump {
   /// axial chain: symmetric-difference volume |shape xor clump| / V_shape (exact 1-D integral);
   /// greedy fill: uncovered fraction of the interior samples before scaling; torus, sphere: NaN.
   double shape_mismatch = 0.0;
+  /// Things a user should know: k > 1.3 (the clump bulges well beyond the shape: too few spheres
+  /// for a flat or sharp-edged body), or spheres swallowed by another sphere (a stubby body's
+  /// best chain may hide some).
+  std::vector<std::string> warnings;
 };
 
 /// The clump for `shape` with exactly `sphere_count` spheres. Throws InputError (source "--spheres"
