@@ -4,3 +4,7 @@ target_link_libraries(geometry_benchmark PRIVATE clumpflow::options clumpflow::g
 
 add_executable(drag_benchmark drag_benchmark.cpp)
 target_link_libraries(drag_benchmark PRIVATE clumpflow::options clumpflow::drag benchmark::benchmark)
+
+add_executable(sphere_curve_report sphere_curve_report.cpp)
+target_link_libraries(sphere_curve_report PRIVATE clumpflow::options clumpflow::drag fmt::fmt)
+target_compile_definitions(sphere_curve_report PRIVATE CLUMPFLOW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

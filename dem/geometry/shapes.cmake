@@ -8,3 +8,6 @@ target_sources(clumpflow_geometry PRIVATE
   src/shapes/fit_report.cpp
 )
 target_link_libraries(clumpflow_geometry PRIVATE CGAL::CGAL)
+# GCC's -Wmaybe-uninitialized misfires on boost::optional inside CGAL's Side_of_triangle_mesh when
+# inlined (seen in the sanitizer build); the warning points into CGAL, not our code.
+set_source_files_properties(src/shapes/triangle_mesh.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

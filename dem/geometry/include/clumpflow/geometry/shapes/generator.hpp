@@ -13,9 +13,9 @@
 ///    any shape): candidate centres on a grid inside the body with inscribed radii; N of them chosen
 ///    greedily, each maximising the newly covered volume counted on a fixed interior sample grid
 ///    (lazy greedy, exact); then radii times k to match the volume.
-/// Volume matching: k by bisection on compute_mass_properties (chain: on the exact axial union
-/// volume, the same quantity); |V_clump/V_shape - 1| <= volume_tolerance. With matching off the
-/// spheres are inscribed (inside the shape, k = 1).
+/// Volume matching: one k by a bracketed regula falsi (Illinois) iteration on compute_mass_properties
+/// (chain: on the exact axial union volume, the same quantity); |V_clump/V_shape - 1| <=
+/// volume_tolerance. With matching off the spheres are inscribed (inside the shape, k = 1).
 #include <string>
 #include <vector>
 
@@ -46,7 +46,7 @@ struct GeneratedClump {
   ClumpMethod method = ClumpMethod::automatic;  ///< the method actually used
   double radius_scale = 1.0;   ///< k: radius_i = k * inscribed radius_i (1 when matching is off)
   /// axial chain: symmetric-difference volume |shape xor clump| / V_shape (exact 1-D integral);
-  /// greedy fill: uncovered fraction of the interior samples before scaling; torus, sphere: NaN.
+  /// greedy fill: uncovered fraction of the interior samples before scaling; torus: NaN; sphere: 0.
   double shape_mismatch = 0.0;
   /// Things a user should know: k > 1.3 (the clump bulges well beyond the shape: too few spheres
   /// for a flat or sharp-edged body), or spheres swallowed by another sphere (a stubby body's
@@ -54,10 +54,11 @@ struct GeneratedClump {
   std::vector<std::string> warnings;
 };
 
-/// The clump for `shape` with exactly `sphere_count` spheres. Throws InputError (source "--spheres"
-/// or the shape) for N < 1, N != 1 for a sphere, a method the shape does not support (axial chain
-/// needs a solid of revolution, ring needs a torus), or N larger than the greedy fill can place
-/// distinct spheres for at the chosen resolution.
+/// The clump for `shape` with exactly `sphere_count` spheres. Throws InputError for N < 1 or N != 1
+/// for a sphere (source "--spheres"), a method the shape does not support (source "--method": the
+/// axial chain needs a solid of revolution, the ring a torus), N larger than the greedy fill can
+/// place distinct spheres for at the chosen resolution ("--spheres"), or invalid dimensions
+/// (source "shape"; call validate_shape first to name your own source).
 [[nodiscard]] GeneratedClump generate_clump(const Shape& shape, int sphere_count,
                                             const GeneratorOptions& options = {});
 
