@@ -3,6 +3,7 @@ add_executable(clumpflow
   main.cpp
   command_support.cpp
   commands/clump_info_command.cpp
+  commands/clump_make_command.cpp
   commands/drag_command.cpp
 )
 target_include_directories(clumpflow PRIVATE .)

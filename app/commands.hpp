@@ -15,6 +15,9 @@ struct Command {
 /// `clumpflow clump info FILE [--json]`
 Command register_clump_info(CLI::App& clump);
 
+/// `clumpflow clump make SHAPE [shape options] --spheres N -o FILE`
+Command register_clump_make(CLI::App& clump);
+
 /// `clumpflow drag FILE --re RE (--angle DEG | --dir X,Y,Z) ...` and its sweep form
 Command register_drag(CLI::App& app);
 

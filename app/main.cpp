@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
 
   const std::vector<app::Command> commands = {
       app::register_clump_info(*clump),
+      app::register_clump_make(*clump),
       app::register_drag(app),
   };
 

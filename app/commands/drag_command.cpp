@@ -197,7 +197,7 @@ int run_drag(const DragCommandOptions& options) {
   const auto report = report_options(options);  // validate names and files before the geometry work
   const auto clump = drag_report::describe_clump(read.clump);
   if (sweep) return run_sweep(options, clump);
-  const Eigen::Vector3d e = options.dir_option->count() > 0 ? parse_direction("--dir", options.dir) : drag_report::direction_from_angle(options.angle);
+  const Eigen::Vector3d e = options.dir_option->count() > 0 ? parse_direction("--dir", options.dir) : geometry::flow_direction(options.angle);
   const auto direction = drag_report::describe_direction(clump, e, shadowing_variant(options));
   const auto result = drag_report::evaluate_drag(clump, direction, options.re, report);
   if (options.json) {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "clumpflow/core/input_error.hpp"
@@ -46,6 +47,11 @@ void validate_clump(const Clump& clump, const std::string& source) {
       throw_input_error(source, where, fmt::format("radius {}", sphere.radius), "a finite radius > 0");
     }
   }
+}
+
+Eigen::Vector3d flow_direction(double angle_degrees) {
+  const double radians = angle_degrees * std::numbers::pi / 180.0;
+  return {std::cos(radians), std::sin(radians), 0.0};
 }
 
 double bounding_radius(const Clump& clump, const Eigen::Vector3d& point) {

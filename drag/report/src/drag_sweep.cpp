@@ -7,17 +7,12 @@
 
 namespace clumpflow::drag_report {
 
-Eigen::Vector3d direction_from_angle(double angle_degrees) {
-  const double radians = angle_degrees * std::numbers::pi / 180.0;
-  return {std::cos(radians), std::sin(radians), 0.0};
-}
-
 std::vector<SweepRow> sweep_drag(const ClumpDescription& clump, const std::vector<double>& angles_degrees,
                                  const std::vector<double>& reynolds_numbers, geometry::ShadowingVariant variant,
                                  const DragReportOptions& options) {
   std::vector<SweepRow> rows;
   for (const double angle : angles_degrees) {
-    const DirectionDescription direction = describe_direction(clump, direction_from_angle(angle), variant);
+    const DirectionDescription direction = describe_direction(clump, geometry::flow_direction(angle), variant);
     for (const double re : reynolds_numbers) {
       const DragReport report = evaluate_drag(clump, direction, re, options);
       for (const auto& model : report.models) rows.push_back({angle, re, model.model, model.drag_coefficient});

@@ -35,10 +35,6 @@ double radical_inverse(std::size_t index, std::size_t base) {
 
 }  // namespace
 
-Eigen::Vector3d flow_direction(double angle_degrees) {
-  const double phi = angle_degrees * std::numbers::pi / 180.0;
-  return {std::cos(phi), std::sin(phi), 0.0};
-}
 
 FitReport compute_fit_report(const Shape& shape, const Clump& clump, const FitOptions& options) {
   FitReport report;

@@ -569,10 +569,10 @@ GeneratedClump make_fill(const Shape& shape, int count, const GeneratorOptions& 
 std::string method_name(ClumpMethod method) {
   switch (method) {
     case ClumpMethod::automatic: return "automatic";
-    case ClumpMethod::single_sphere: return "single_sphere";
-    case ClumpMethod::axial_chain: return "axial_chain";
+    case ClumpMethod::single_sphere: return "single-sphere";
+    case ClumpMethod::axial_chain: return "axial-chain";
     case ClumpMethod::ring: return "ring";
-    case ClumpMethod::greedy_fill: return "greedy_fill";
+    case ClumpMethod::greedy_fill: return "greedy-fill";
   }
   return "unknown";
 }
@@ -617,7 +617,7 @@ GeneratedClump generate_clump(const Shape& shape, int sphere_count, const Genera
       case ClumpMethod::single_sphere:
       case ClumpMethod::automatic:
         throw_input_error("--method", "", method_name(method),
-                          fmt::format("axial_chain, ring or greedy_fill for {} (single_sphere is for spheres)", description));
+                          fmt::format("axial-chain, ring or greedy-fill for {} (single-sphere is for spheres)", description));
     }
   }
   if (result.radius_scale > 1.3) {

@@ -23,6 +23,10 @@ struct Clump {
 /// Throws InputError (naming `source`) if the clump is empty or has a non-finite centre or radius <= 0.
 void validate_clump(const Clump& clump, const std::string& source);
 
+/// The flow direction of an angle of attack phi in the clump frame: e = (cos phi, sin phi, 0), phi in degrees
+/// (generated shapes have their symmetry axis along x, so 0 is axial and 90 broadside).
+[[nodiscard]] Eigen::Vector3d flow_direction(double angle_degrees);
+
 /// Radius of the smallest sphere about `point` that encloses the whole clump.
 [[nodiscard]] double bounding_radius(const Clump& clump, const Eigen::Vector3d& point);
 

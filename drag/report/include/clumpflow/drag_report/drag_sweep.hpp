@@ -22,7 +22,4 @@ struct SweepRow {
 /// CSV text: header "angle_deg,re,model,cd" and one line per row (17 significant digits).
 [[nodiscard]] std::string format_sweep_csv(const std::vector<SweepRow>& rows);
 
-/// e = (cos phi, sin phi, 0).
-[[nodiscard]] Eigen::Vector3d direction_from_angle(double angle_degrees);
-
 }  // namespace clumpflow::drag_report

@@ -12,9 +12,6 @@
 
 namespace clumpflow::geometry {
 
-/// Flow direction of the CLI's --angle: e = (cos phi, sin phi, 0), phi in degrees
-/// (0 = along the symmetry axis x, 90 = broadside).
-[[nodiscard]] Eigen::Vector3d flow_direction(double angle_degrees);
 
 struct ProjectedAreaFit {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  ///< unit

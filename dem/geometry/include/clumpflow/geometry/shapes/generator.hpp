@@ -26,7 +26,7 @@ namespace clumpflow::geometry {
 
 enum class ClumpMethod { automatic, single_sphere, axial_chain, ring, greedy_fill };
 
-/// "automatic", "single_sphere", "axial_chain", "ring", "greedy_fill".
+/// "automatic", "single-sphere", "axial-chain", "ring", "greedy-fill" (the --method names of the CLI).
 [[nodiscard]] std::string method_name(ClumpMethod method);
 
 struct GeneratorOptions {
