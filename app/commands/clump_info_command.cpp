@@ -2,9 +2,12 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <cmath>
 #include <memory>
+#include <numbers>
 
 #include "clumpflow/geometry/clump_io.hpp"
+#include "clumpflow/geometry/free_volume.hpp"
 #include "clumpflow/geometry/mass_properties.hpp"
 #include "clumpflow/geometry/surface.hpp"
 #include "command_support.hpp"
@@ -25,6 +28,7 @@ int run_clump_info(const ClumpInfoOptions& options) {
   const auto mass = geometry::compute_mass_properties(clump);
   const auto surface = geometry::compute_surface(clump);
   const double phi = geometry::sphericity(mass.volume_equivalent_diameter, surface.union_area);
+  const auto unshared = geometry::unshared_volumes(clump);
 
   nlohmann::json document;
   document["file"] = options.file;
@@ -45,7 +49,8 @@ int run_clump_info(const ClumpInfoOptions& options) {
     document["spheres"].push_back({{"centre", to_json(clump.spheres[i].centre)},
                                    {"radius", clump.spheres[i].radius},
                                    {"a_fs", surface.exposed_fraction[i]},
-                                   {"exposed_area", surface.exposed_area[i]}});
+                                   {"exposed_area", surface.exposed_area[i]},
+                                   {"unshared_volume", unshared[i]}});
   }
   if (options.json) {
     print_json(document);
@@ -60,9 +65,11 @@ int run_clump_info(const ClumpInfoOptions& options) {
   std::cout << fmt::format("  centre of mass  ({:.10g}, {:.10g}, {:.10g}) m\n", c.x(), c.y(), c.z());
   const auto& p = mass.principal_moments;
   std::cout << fmt::format("  principal inertia / density  {:.6g} {:.6g} {:.6g} m^5\n", p.x(), p.y(), p.z());
-  std::cout << "  sphere     radius          a_fs\n";
+  std::cout << "  sphere     radius        a_fs   unshared volume fraction\n";
   for (std::size_t i = 0; i < clump.spheres.size(); ++i) {
-    std::cout << fmt::format("  {:6d}  {:12.6g}  {:10.6f}\n", i + 1, clump.spheres[i].radius, surface.exposed_fraction[i]);
+    const double ball = 4.0 / 3.0 * std::numbers::pi * std::pow(clump.spheres[i].radius, 3);
+    std::cout << fmt::format("  {:6d}  {:10.6g}  {:10.6f}  {:10.6f}\n", i + 1, clump.spheres[i].radius, surface.exposed_fraction[i],
+                             unshared[i] / ball);
   }
   return 0;
 }

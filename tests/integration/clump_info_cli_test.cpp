@@ -33,6 +33,8 @@ TEST(ClumpInfoCli, JsonMatchesTwoSphereClosedForms) {
   EXPECT_NEAR(json["centre_of_mass"][0].get<double>(), 0.5, 1e-12);
   EXPECT_NEAR(json["spheres"][0]["a_fs"].get<double>(), 0.75, 1e-12);  // cap height R - c/2 = 0.5 of 2R
   EXPECT_EQ(json["spheres"].size(), 2u);
+  // each keeps its ball minus the lens pi (4R + c)(2R - c)^2 / 12 = 5 pi / 12
+  EXPECT_NEAR(json["spheres"][1]["unshared_volume"].get<double>(), 4.0 * pi / 3.0 - 5.0 * pi / 12.0, 1e-9);
 }
 
 TEST(ClumpInfoCli, BadInputExitsTwoWithFileAndLine) {

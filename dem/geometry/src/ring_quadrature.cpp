@@ -11,11 +11,11 @@ bool same_sphere(const Sphere& a, const Sphere& b) {
 }
 }  // namespace
 
-SphereCaps caps_on_sphere(const Clump& clump, std::size_t sphere) {
+SphereCaps caps_on_sphere(const Clump& clump, std::size_t sphere, std::size_t ignored) {
   SphereCaps result;
   const Sphere& self = clump.spheres[sphere];
   for (std::size_t j = 0; j < clump.spheres.size(); ++j) {
-    if (j == sphere) continue;
+    if (j == sphere || j == ignored) continue;
     const Sphere& other = clump.spheres[j];
     if (same_sphere(self, other)) {
       if (j < sphere) result.fully_hidden = true;  // an exact repeat: the first copy owns the surface

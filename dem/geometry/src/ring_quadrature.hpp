@@ -23,8 +23,8 @@ struct SphereCaps {
   std::vector<CapOccluder> caps;
 };
 
-/// Caps cut from sphere i by every other sphere that overlaps it.
-[[nodiscard]] SphereCaps caps_on_sphere(const Clump& clump, std::size_t sphere);
+/// Caps cut from sphere i by every other sphere that overlaps it (ignoring sphere `ignored`, if given).
+[[nodiscard]] SphereCaps caps_on_sphere(const Clump& clump, std::size_t sphere, std::size_t ignored = static_cast<std::size_t>(-1));
 
 /// An orthonormal frame (axis, u, v) for the latitude rings.
 struct RingFrame {
