@@ -37,6 +37,12 @@ std::string make_temp_directory(const std::string& stem) {
   return path.string();
 }
 
+std::string write_file(const std::string& directory, const std::string& name, const std::string& content) {
+  const std::string path = directory + "/" + name;
+  std::ofstream(path) << content;
+  return path;
+}
+
 std::string source_path(const std::string& relative) { return std::string(CLUMPFLOW_SOURCE_DIR) + "/" + relative; }
 
 }  // namespace clumpflow::test

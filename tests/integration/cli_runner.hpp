@@ -16,6 +16,9 @@ struct CommandResult {
 /// A fresh empty directory under the system temp directory.
 [[nodiscard]] std::string make_temp_directory(const std::string& stem);
 
+/// Writes `content` to directory/name and returns the path.
+std::string write_file(const std::string& directory, const std::string& name, const std::string& content);
+
 /// Path of a file in the source tree.
 [[nodiscard]] std::string source_path(const std::string& relative);
 

@@ -9,14 +9,8 @@
 
 using clumpflow::test::make_temp_directory;
 using clumpflow::test::run_clumpflow;
+using clumpflow::test::write_file;
 
-namespace {
-std::string write_file(const std::string& directory, const std::string& name, const std::string& content) {
-  const std::string path = directory + "/" + name;
-  std::ofstream(path) << content;
-  return path;
-}
-}  // namespace
 
 TEST(ClumpInfoCli, JsonMatchesTwoSphereClosedForms) {
   const auto dir = make_temp_directory("clump_info_cli");

@@ -11,13 +11,9 @@
 
 using clumpflow::test::make_temp_directory;
 using clumpflow::test::run_clumpflow;
+using clumpflow::test::write_file;
 
 namespace {
-std::string write_file(const std::string& directory, const std::string& name, const std::string& content) {
-  const std::string path = directory + "/" + name;
-  std::ofstream(path) << content;
-  return path;
-}
 nlohmann::json run_json(const std::string& arguments) {
   const auto result = run_clumpflow(arguments + " --json");
   EXPECT_EQ(result.exit_status, 0) << result.err;

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "adaptive_quadrature.hpp"
 #include "ring_quadrature.hpp"
 
 namespace clumpflow::geometry {
@@ -16,25 +15,12 @@ double visible_flux(const Clump& clump, std::size_t j, std::size_t ignored, cons
   const detail::SphereCaps caps = detail::caps_on_sphere(clump, j, ignored);
   if (caps.fully_hidden) return 0.0;
   const Sphere& sphere = clump.spheres[j];
-  const double r = sphere.radius;
   const Eigen::Vector3d offset = sphere.centre - origin;
-  const detail::RingFrame frame = detail::make_ring_frame(Eigen::Vector3d::UnitZ());
-  std::vector<double> breaks;
-  detail::append_cap_break_points(frame, caps.caps, breaks);
-  std::vector<detail::Arc> arcs;
-  std::vector<detail::Interval> visible;
-  auto ring = [&](double theta) {
-    arcs.clear();
-    detail::append_cap_arcs(frame, caps.caps, theta, arcs);
-    detail::visible_intervals(arcs, visible);
-    auto flux = detail::integrate_over_intervals<1>(visible, [&](double psi, std::array<double, 1>& out) {
-      const Eigen::Vector3d n = detail::ring_normal(frame, theta, psi);
-      out[0] = offset.dot(n) + r;  // (x - origin).n with x = c_j + r n
-    });
-    flux[0] *= r * r * std::sin(theta) / 3.0;
-    return flux;
-  };
-  return detail::integrate_adaptive<1>(ring, 0.0, std::numbers::pi, breaks, tolerance).value[0];
+  const auto flux = detail::integrate_over_exposed_surface<1>(
+      sphere, caps.caps,
+      [&](const Eigen::Vector3d& n, std::array<double, 1>& out) { out[0] = offset.dot(n) + sphere.radius; },  // (x - origin).n
+      3.0 * tolerance);
+  return flux[0] / 3.0;
 }
 
 }  // namespace

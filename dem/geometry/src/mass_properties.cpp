@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "adaptive_quadrature.hpp"
 #include "ring_quadrature.hpp"
 
 namespace clumpflow::geometry {
@@ -108,44 +107,31 @@ Moments pairwise_moments(const Clump& clump) {
 Moments quadrature_moments(const Clump& clump, double relative_tolerance, double& error_estimate) {
   Moments total;
   error_estimate = 0.0;
-  const detail::RingFrame frame = detail::make_ring_frame(Eigen::Vector3d::UnitZ());
-  std::vector<detail::Arc> arcs;
-  std::vector<detail::Interval> visible;
   for (std::size_t i = 0; i < clump.spheres.size(); ++i) {
     const detail::SphereCaps caps = detail::caps_on_sphere(clump, i);
     if (caps.fully_hidden) continue;
     const Sphere& sphere = clump.spheres[i];
     const double r = sphere.radius;
     const double length = sphere.centre.norm() + r;
-    std::vector<double> breaks;
-    detail::append_cap_break_points(frame, caps.caps, breaks);
-    auto ring = [&](double theta) {
-      arcs.clear();
-      detail::append_cap_arcs(frame, caps.caps, theta, arcs);
-      detail::visible_intervals(arcs, visible);
-      auto values = detail::integrate_over_intervals<10>(visible, [&](double psi, std::array<double, 10>& out) {
-        const Eigen::Vector3d n = detail::ring_normal(frame, theta, psi);
-        const Eigen::Vector3d x = sphere.centre + r * n;
-        const double flux = x.dot(n);
-        const Eigen::Vector3d y = x / length;  // every component O(length r^2), so one tolerance fits all
-        out = {flux,
-               y.x() * flux, y.y() * flux, y.z() * flux,
-               y.x() * y.x() * flux, y.y() * y.y() * flux, y.z() * y.z() * flux,
-               y.x() * y.y() * flux, y.x() * y.z() * flux, y.y() * y.z() * flux};
-      });
-      const double area_element = r * r * std::sin(theta);
-      for (double& v : values) v *= area_element;
-      return values;
-    };
-    const double scale = r * r * length;
-    const auto result = detail::integrate_adaptive<10>(ring, 0.0, kPi, breaks, relative_tolerance * scale);
-    const auto& v = result.value;
+    double error = 0.0;
+    const auto v = detail::integrate_over_exposed_surface<10>(
+        sphere, caps.caps,
+        [&](const Eigen::Vector3d& n, std::array<double, 10>& out) {
+          const Eigen::Vector3d x = sphere.centre + r * n;
+          const double flux = x.dot(n);
+          const Eigen::Vector3d y = x / length;  // every component O(length r^2), so one tolerance fits all
+          out = {flux,
+                 y.x() * flux, y.y() * flux, y.z() * flux,
+                 y.x() * y.x() * flux, y.y() * y.y() * flux, y.z() * y.z() * flux,
+                 y.x() * y.y() * flux, y.x() * y.z() * flux, y.y() * y.z() * flux};
+        },
+        relative_tolerance * r * r * length, &error);
     total.volume += v[0] / 3.0;
     total.first += length * Eigen::Vector3d(v[1], v[2], v[3]) / 4.0;
     Eigen::Matrix3d second;
     second << v[4], v[7], v[8], v[7], v[5], v[9], v[8], v[9], v[6];
     total.second += length * length * second / 5.0;
-    error_estimate += result.error_estimate / 3.0;
+    error_estimate += error / 3.0;
   }
   return total;
 }

@@ -51,6 +51,12 @@ void append_cap_break_points(const RingFrame& frame, const std::vector<CapOcclud
 template <std::size_t N, class Integrand>
 std::array<double, N> integrate_over_intervals(const std::vector<Interval>& intervals, Integrand&& g);
 
+/// int over the exposed part of `sphere` (outside every cap) of g(n) dS, g writing N values for the unit
+/// normal n; rings about z, adaptive in theta to absolute `tolerance`, exact in psi.
+template <std::size_t N, class NormalIntegrand>
+std::array<double, N> integrate_over_exposed_surface(const Sphere& sphere, const std::vector<CapOccluder>& caps, NormalIntegrand&& g,
+                                                     double tolerance, double* error_estimate = nullptr);
+
 }  // namespace clumpflow::geometry::detail
 
 #include "ring_quadrature_impl.hpp"

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "adaptive_quadrature.hpp"
+
 namespace clumpflow::geometry::detail {
 
 namespace gauss_legendre8 {
@@ -33,6 +35,28 @@ std::array<double, N> integrate_over_intervals(const std::vector<Interval>& inte
     }
   }
   return total;
+}
+
+template <std::size_t N, class NormalIntegrand>
+std::array<double, N> integrate_over_exposed_surface(const Sphere& sphere, const std::vector<CapOccluder>& caps, NormalIntegrand&& g,
+                                                     double tolerance, double* error_estimate) {
+  const RingFrame frame = make_ring_frame(Eigen::Vector3d::UnitZ());
+  std::vector<double> breaks;
+  append_cap_break_points(frame, caps, breaks);
+  std::vector<Arc> arcs;
+  std::vector<Interval> visible;
+  const double area_scale = sphere.radius * sphere.radius;
+  auto ring = [&](double theta) {
+    arcs.clear();
+    append_cap_arcs(frame, caps, theta, arcs);
+    visible_intervals(arcs, visible);
+    auto values = integrate_over_intervals<N>(visible, [&](double psi, std::array<double, N>& out) { g(ring_normal(frame, theta, psi), out); });
+    for (double& v : values) v *= area_scale * std::sin(theta);  // dS = r^2 sin(theta) dtheta dpsi
+    return values;
+  };
+  const auto result = integrate_adaptive<N>(ring, 0.0, std::numbers::pi, breaks, tolerance);
+  if (error_estimate) *error_estimate = result.error_estimate;
+  return result.value;
 }
 
 }  // namespace clumpflow::geometry::detail

@@ -8,6 +8,8 @@
 #include <numbers>
 #include <vector>
 
+#include "clumpflow/geometry/clump.hpp"
+
 namespace clumpflow::test {
 
 struct ChainSphere {
@@ -70,6 +72,13 @@ inline ChainReference chain_reference(const std::vector<ChainSphere>& spheres) {
     ref.broadside_area += I(4);
   }
   return ref;
+}
+
+/// The same spheres as a clump (centres on the x axis).
+inline geometry::Clump chain_clump(const std::vector<ChainSphere>& spheres) {
+  geometry::Clump clump;
+  for (const auto& s : spheres) clump.spheres.push_back({Eigen::Vector3d(s.x, 0, 0), s.r});
+  return clump;
 }
 
 }  // namespace clumpflow::test

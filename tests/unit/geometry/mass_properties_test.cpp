@@ -11,11 +11,7 @@ using namespace clumpflow::geometry;
 constexpr double kPi = std::numbers::pi;
 
 namespace {
-Clump chain(const std::vector<clumpflow::test::ChainSphere>& spheres) {
-  Clump clump;
-  for (const auto& s : spheres) clump.spheres.push_back({Eigen::Vector3d(s.x, 0, 0), s.r});
-  return clump;
-}
+using clumpflow::test::chain_clump;
 MassProperties by_quadrature(const Clump& clump) {
   MassOptions options;
   options.force_quadrature = true;
@@ -53,7 +49,7 @@ TEST(MassProperties, DisjointSpheresFollowParallelAxisTheorem) {
 TEST(MassProperties, TwoEqualOverlappingSpheresMatchLensFormula) {
   // drag_formulas.md sec. 3: V = 2 (4/3) pi R^3 - pi (4R + c)(2R - c)^2 / 12
   const double R = 1.0, c = 1.3;
-  const Clump clump = chain({{0, R}, {c, R}});
+  const Clump clump = chain_clump({{0, R}, {c, R}});
   const double volume = 2 * 4.0 / 3.0 * kPi - kPi * (4 * R + c) * (2 * R - c) * (2 * R - c) / 12.0;
   EXPECT_NEAR(compute_mass_properties(clump).volume, volume, 1e-12 * volume);
   EXPECT_NEAR(by_quadrature(clump).volume, volume, 1e-9 * volume);
@@ -65,7 +61,7 @@ TEST(MassProperties, TwoEqualOverlappingSpheresMatchLensFormula) {
 // is 100 times the quadrature's requested 1e-10 relative accuracy per sphere (error estimates of GK15 are conservative).
 TEST(MassProperties, TripleOverlapChainMatchesProfileIntegrals) {
   const std::vector<clumpflow::test::ChainSphere> spheres = {{0.0, 1.0}, {0.7, 0.8}, {1.5, 1.1}};
-  const Clump clump = chain(spheres);
+  const Clump clump = chain_clump(spheres);
   ASSERT_FALSE(overlaps_are_pairwise(clump));
   const auto ref = clumpflow::test::chain_reference(spheres);
   const auto m = compute_mass_properties(clump);
@@ -83,7 +79,7 @@ TEST(MassProperties, TripleOverlapChainMatchesProfileIntegrals) {
 TEST(MassProperties, EquallySpacedTripleOfEqualSpheres) {
   // outer lens lies inside the middle sphere, so V = 3 V_s - 2 L(c), L(d) = pi (4R + d)(2R - d)^2 / 12
   const double R = 1.0, c = 0.8;
-  const Clump clump = chain({{-c, R}, {0, R}, {c, R}});
+  const Clump clump = chain_clump({{-c, R}, {0, R}, {c, R}});
   const double volume = 3 * 4.0 / 3.0 * kPi - 2 * kPi * (4 * R + c) * (2 * R - c) * (2 * R - c) / 12.0;
   EXPECT_NEAR(compute_mass_properties(clump).volume, volume, 1e-9 * volume);
 }

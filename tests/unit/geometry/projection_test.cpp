@@ -11,18 +11,12 @@
 using namespace clumpflow::geometry;
 constexpr double kPi = std::numbers::pi;
 
-namespace {
-Clump chain(const std::vector<clumpflow::test::ChainSphere>& spheres) {
-  Clump clump;
-  for (const auto& s : spheres) clump.spheres.push_back({Eigen::Vector3d(s.x, 0, 0), s.r});
-  return clump;
-}
-}  // namespace
+using clumpflow::test::chain_clump;
 
 TEST(Projection, TwoEqualSpheresEndOnAndBroadside) {
   // drag_formulas.md sec. 3: end-on pi R^2; broadside 2 pi R^2 - [2 R^2 acos(c/2R) - (c/2) sqrt(4R^2 - c^2)]
   const double R = 1.0, c = 1.4;
-  const Clump clump = chain({{0, R}, {c, R}});
+  const Clump clump = chain_clump({{0, R}, {c, R}});
   EXPECT_NEAR(projected_area(clump, Eigen::Vector3d::UnitX()), kPi * R * R, 1e-9);
   const double broadside = 2 * kPi * R * R - (2 * R * R * std::acos(c / (2 * R)) - c / 2 * std::sqrt(4 * R * R - c * c));
   EXPECT_NEAR(projected_area(clump, Eigen::Vector3d::UnitY()), broadside, 1e-9);
@@ -32,7 +26,7 @@ TEST(Projection, TwoEqualSpheresEndOnAndBroadside) {
 TEST(Projection, ChainBroadsideMatchesProfileIntegral) {
   const std::vector<clumpflow::test::ChainSphere> spheres = {{0.0, 1.0}, {0.7, 0.8}, {1.5, 1.1}, {2.0, 0.5}, {4.0, 0.3}};
   const auto ref = clumpflow::test::chain_reference(spheres);
-  const Clump clump = chain(spheres);
+  const Clump clump = chain_clump(spheres);
   EXPECT_NEAR(projected_area(clump, Eigen::Vector3d::UnitZ()), ref.broadside_area, 1e-9 * ref.broadside_area);
   // every plane containing the axis sees the same broadside outline
   EXPECT_NEAR(mean_longitudinal_projected_area(clump, Eigen::Vector3d::UnitX()), ref.broadside_area, 1e-8 * ref.broadside_area);
@@ -59,7 +53,7 @@ TEST(Projection, SphereShapeFactorsAreOne) {
 
 TEST(Projection, TwoSphereShapeFactorsFromClosedForms) {
   const double R = 1.0, c = 1.0;
-  const Clump clump = chain({{0, R}, {c, R}});
+  const Clump clump = chain_clump({{0, R}, {c, R}});
   const double volume = 2 * 4.0 / 3.0 * kPi - kPi * (4 * R + c) * (2 * R - c) * (2 * R - c) / 12.0;
   const double dv = std::cbrt(6 * volume / kPi);
   const double surface = 4 * kPi * R * R + 2 * kPi * R * c;

@@ -9,13 +9,7 @@
 using namespace clumpflow::geometry;
 constexpr double kPi = std::numbers::pi;
 
-namespace {
-Clump chain(const std::vector<clumpflow::test::ChainSphere>& spheres) {
-  Clump clump;
-  for (const auto& s : spheres) clump.spheres.push_back({Eigen::Vector3d(s.x, 0, 0), s.r});
-  return clump;
-}
-}  // namespace
+using clumpflow::test::chain_clump;
 
 TEST(Surface, IsolatedSphereIsFullyExposed) {
   Clump clump;
@@ -29,7 +23,7 @@ TEST(Surface, IsolatedSphereIsFullyExposed) {
 TEST(Surface, TwoEqualSpheresMatchClosedForm) {
   // drag_formulas.md sec. 3: S = 4 pi R^2 + 2 pi R c; each sphere loses the cap of height R - c/2
   const double R = 1.0, c = 1.2;
-  const auto s = compute_surface(chain({{0, R}, {c, R}}));
+  const auto s = compute_surface(chain_clump({{0, R}, {c, R}}));
   EXPECT_NEAR(s.union_area, 4 * kPi * R * R + 2 * kPi * R * c, 1e-12);
   EXPECT_NEAR(s.exposed_fraction[0], 1.0 - (R - c / 2) / (2 * R), 1e-12);
 }
@@ -38,7 +32,7 @@ TEST(Surface, TwoEqualSpheresMatchClosedForm) {
 TEST(Surface, TripleOverlapChainMatchesProfileIntegral) {
   const std::vector<clumpflow::test::ChainSphere> spheres = {{0.0, 1.0}, {0.7, 0.8}, {1.5, 1.1}, {2.0, 0.5}};
   const auto ref = clumpflow::test::chain_reference(spheres);
-  const auto s = compute_surface(chain(spheres));
+  const auto s = compute_surface(chain_clump(spheres));
   EXPECT_NEAR(s.union_area, ref.surface, 1e-9 * ref.surface);
 }
 

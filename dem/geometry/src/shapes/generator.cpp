@@ -74,6 +74,21 @@ double clump_volume(const Clump& clump, double tolerance) {
   return compute_mass_properties(clump, options).volume;
 }
 
+/// The clump `base` with all radii scaled by the k that gives it the shape's volume (if matching is on).
+GeneratedClump scaled_to_shape_volume(const Shape& shape, const Clump& base, ClumpMethod method, double mismatch,
+                                      const GeneratorOptions& options) {
+  GeneratedClump result;
+  result.method = method;
+  result.shape_mismatch = mismatch;
+  if (options.match_volume) {
+    const double tolerance = options.volume_tolerance;
+    result.radius_scale = solve_radius_scale([&](double k) { return clump_volume(scaled(base, k), 0.1 * tolerance); },
+                                             shape_volume(shape), tolerance);
+  }
+  result.clump = scaled(base, result.radius_scale);
+  return result;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Axial chain. The shape is a solid of revolution about x with squared profile R^2(x) on
 // [x_begin, x_end]; on any interval between breakpoints both R^2 and the union's rho^2 are
@@ -349,17 +364,7 @@ GeneratedClump make_ring(const Shape& shape, int count, const GeneratorOptions& 
     base.spheres.push_back({Eigen::Vector3d(0.0, torus->ring_radius * std::cos(angle), torus->ring_radius * std::sin(angle)),
                             torus->tube_radius});
   }
-  GeneratedClump result;
-  result.method = ClumpMethod::ring;
-  result.shape_mismatch = std::numeric_limits<double>::quiet_NaN();
-  if (options.match_volume) {
-    const double target = shape_volume(shape);
-    const double tolerance = options.volume_tolerance;
-    result.radius_scale = solve_radius_scale([&](double k) { return clump_volume(scaled(base, k), 0.1 * tolerance); },
-                                             target, tolerance);
-  }
-  result.clump = scaled(base, result.radius_scale);
-  return result;
+  return scaled_to_shape_volume(shape, base, ClumpMethod::ring, std::numeric_limits<double>::quiet_NaN(), options);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -551,17 +556,7 @@ GeneratedClump make_fill(const Shape& shape, int count, const GeneratorOptions& 
   }
   Clump base;
   for (const std::size_t c : chosen) base.spheres.push_back({fill.candidate(c).centre, fill.candidate(c).radius});
-  GeneratedClump result;
-  result.method = ClumpMethod::greedy_fill;
-  result.shape_mismatch = fill.uncovered_fraction();
-  if (options.match_volume) {
-    const double target = shape_volume(shape);
-    const double tolerance = options.volume_tolerance;
-    result.radius_scale = solve_radius_scale([&](double k) { return clump_volume(scaled(base, k), 0.1 * tolerance); },
-                                             target, tolerance);
-  }
-  result.clump = scaled(base, result.radius_scale);
-  return result;
+  return scaled_to_shape_volume(shape, base, ClumpMethod::greedy_fill, fill.uncovered_fraction(), options);
 }
 
 }  // namespace
