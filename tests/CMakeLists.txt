@@ -1,10 +1,16 @@
 include(GoogleTest)
 
-# clumpflow_add_gtest(NAME LABEL SOURCES... LIBS...): one GoogleTest executable whose tests carry LABEL.
+# clumpflow_add_gtest(NAME LABEL [PETSC_MAIN] SOURCES... LIBS...): one GoogleTest executable whose tests
+# carry LABEL. PETSC_MAIN: the test main initialises PETSc (and MPI) around the tests.
 function(clumpflow_add_gtest name label)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main clumpflow::options)
+  cmake_parse_arguments(ARG "PETSC_MAIN" "" "SOURCES;LIBS" ${ARGN})
+  if(ARG_PETSC_MAIN)
+    add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/petsc_test_main.cpp)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest PkgConfig::PETSc MPI::MPI_CXX clumpflow::options)
+  else()
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main clumpflow::options)
+  endif()
   target_compile_definitions(${name} PRIVATE
     CLUMPFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CLUMPFLOW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -15,4 +21,5 @@ add_subdirectory(unit)
 if(NOT CLUMPFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(integration)
   add_subdirectory(validation)
+  add_subdirectory(mpi)
 endif()

@@ -1,0 +1,9 @@
+# The resolved immersed-boundary solver for fixed bodies (PETSc). First parts: grid and pressure Poisson.
+add_library(clumpflow_ibm
+  src/stretched_grid.cpp
+  src/petsc_check.cpp
+  src/pressure_poisson.cpp
+)
+add_library(clumpflow::ibm ALIAS clumpflow_ibm)
+target_include_directories(clumpflow_ibm PUBLIC include)
+target_link_libraries(clumpflow_ibm PUBLIC clumpflow::core clumpflow::geometry PkgConfig::PETSc MPI::MPI_CXX PRIVATE clumpflow::options)
