@@ -2,7 +2,10 @@
 add_library(clumpflow_ibm
   src/stretched_grid.cpp
   src/petsc_check.cpp
+  src/staggered_layout.cpp
   src/pressure_poisson.cpp
+  src/mac_operators.cpp
+  src/projection.cpp
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../unit/ibm/poisson_test_problems.hpp"
+#include "clumpflow/ibm/projection.hpp"
 
 using namespace clumpflow;
 
@@ -24,4 +25,40 @@ TEST(IbmRanks, PoissonSolutionIndependentOfRankCount) {
   MPI_Bcast(&serial_error, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
   if (rank == 0) std::printf("max error: %d ranks %.12e, 1 rank %.12e\n", size, parallel.max_error, serial_error);
   EXPECT_NEAR(parallel.max_error, serial_error, 1e-8 * serial_error);
+}
+
+// The projection across a rank boundary: ghost faces and cells must be exchanged for D and G.
+TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
+  const auto axis = test::unit_axis(1.0 / 16, 0.25, 0.75, 1.1);
+  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, {axis, axis, axis});
+  ibm::Projection projection(layout);
+  Vec u = nullptr, phi = nullptr, div = nullptr;
+  DMCreateGlobalVector(layout.face_dm(), &u);
+  DMCreateGlobalVector(layout.cell_dm(), &phi);
+  DMCreateGlobalVector(layout.cell_dm(), &div);
+  PetscRandom random = nullptr;
+  PetscRandomCreate(PETSC_COMM_WORLD, &random);
+  VecSetRandom(u, random);
+  {  // zero normal velocity on the domain boundary keeps the Neumann problem compatible
+    const ibm::StagArrayWrite a(layout.face_dm(), u);
+    const auto& o = layout.owned();
+    for (int d = 0; d < 3; ++d)
+      for (PetscInt k = o.begin[2]; k < o.begin[2] + o.count[2] + (d == 2 ? o.extra[2] : 0); ++k)
+        for (PetscInt j = o.begin[1]; j < o.begin[1] + o.count[1] + (d == 1 ? o.extra[1] : 0); ++j)
+          for (PetscInt i = o.begin[0]; i < o.begin[0] + o.count[0] + (d == 0 ? o.extra[0] : 0); ++i) {
+            const PetscInt along = d == 0 ? i : d == 1 ? j : k;
+            if (along == 0 || along == layout.cells(d)) a.get()[k][j][i][layout.face_slot(d)] = 0.0;
+          }
+  }
+  projection.operators().divergence(u, div);
+  PetscReal before = 0.0, after = 0.0;
+  VecNorm(div, NORM_2, &before);
+  projection.project(u, phi);
+  projection.operators().divergence(u, div);
+  VecNorm(div, NORM_2, &after);
+  // rtol 1e-12 (set above) on the volume-weighted residual; cell widths grow to at most 1.1^4 h here,
+  // so volumes differ by < 3.2x and 1e-10 leaves a margin of 30
+  EXPECT_LT(after, 1e-10 * before);
+  PetscRandomDestroy(&random);
+  for (Vec* v : {&u, &phi, &div}) VecDestroy(v);
 }

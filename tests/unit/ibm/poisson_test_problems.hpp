@@ -1,12 +1,13 @@
 #pragma once
 // Manufactured solutions for the pressure Poisson tests: exact p and f = div grad p on [0, 1]^3.
-#include <petscdmda.h>
 
 #include <array>
 #include <cmath>
 #include <numbers>
 
 #include "clumpflow/ibm/pressure_poisson.hpp"
+#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/ibm/staggered_layout.hpp"
 
 namespace clumpflow::test {
 
@@ -35,35 +36,33 @@ struct PoissonError {
 template <class Solution>
 PoissonError solve_manufactured(MPI_Comm comm, const std::array<ibm::StretchedAxis, 3>& axes, const ibm::PressureBoundaries& bc,
                                 Solution&& exact) {
-  ibm::PressurePoisson poisson(comm, axes, bc);
-  Vec f = nullptr, p = nullptr;
-  DMCreateGlobalVector(poisson.dm(), &f);
-  DMCreateGlobalVector(poisson.dm(), &p);
-  PetscInt x0, y0, z0, nx, ny, nz;
-  DMDAGetCorners(poisson.dm(), &x0, &y0, &z0, &nx, &ny, &nz);
+  const ibm::StaggeredLayout layout(comm, axes);
+  ibm::PressurePoisson poisson(layout, bc);
+  Vec f = nullptr, p = nullptr, e = nullptr;
+  DMCreateGlobalVector(layout.cell_dm(), &f);
+  DMCreateGlobalVector(layout.cell_dm(), &p);
+  DMCreateGlobalVector(layout.cell_dm(), &e);
+  const auto& owned = layout.owned();
+  const PetscInt slot = layout.cell_slot();
   const double pi2 = std::numbers::pi * std::numbers::pi;
-  PetscScalar*** fa = nullptr;
-  DMDAVecGetArray(poisson.dm(), f, &fa);
-  for (PetscInt k = z0; k < z0 + nz; ++k)
-    for (PetscInt j = y0; j < y0 + ny; ++j)
-      for (PetscInt i = x0; i < x0 + nx; ++i)
-        fa[k][j][i] = -3.0 * pi2 *
-                      exact(axes[0].centre(std::size_t(i)), axes[1].centre(std::size_t(j)), axes[2].centre(std::size_t(k)));
-  DMDAVecRestoreArray(poisson.dm(), f, &fa);
+  auto exact_at = [&](PetscInt i, PetscInt j, PetscInt k) {
+    return exact(axes[0].centre(std::size_t(i)), axes[1].centre(std::size_t(j)), axes[2].centre(std::size_t(k)));
+  };
+  auto for_each_cell = [&](auto&& body) {
+    for (PetscInt k = owned.begin[2]; k < owned.begin[2] + owned.count[2]; ++k)
+      for (PetscInt j = owned.begin[1]; j < owned.begin[1] + owned.count[1]; ++j)
+        for (PetscInt i = owned.begin[0]; i < owned.begin[0] + owned.count[0]; ++i) body(i, j, k);
+  };
+  {
+    const ibm::StagArrayWrite fa(layout.cell_dm(), f);
+    for_each_cell([&](PetscInt i, PetscInt j, PetscInt k) { fa.get()[k][j][i][slot] = -3.0 * pi2 * exact_at(i, j, k); });
+  }
   const auto stats = poisson.solve(f, p);
-  // error field e = p - exact; remove its mean when p is defined up to a constant
-  Vec e = nullptr;
-  VecDuplicate(p, &e);
-  PetscScalar*** ea = nullptr;
-  const PetscScalar*** pa = nullptr;
-  DMDAVecGetArray(poisson.dm(), e, &ea);
-  DMDAVecGetArrayRead(poisson.dm(), p, &pa);
-  for (PetscInt k = z0; k < z0 + nz; ++k)
-    for (PetscInt j = y0; j < y0 + ny; ++j)
-      for (PetscInt i = x0; i < x0 + nx; ++i)
-        ea[k][j][i] = pa[k][j][i] - exact(axes[0].centre(std::size_t(i)), axes[1].centre(std::size_t(j)), axes[2].centre(std::size_t(k)));
-  DMDAVecRestoreArrayRead(poisson.dm(), p, &pa);
-  DMDAVecRestoreArray(poisson.dm(), e, &ea);
+  {
+    const ibm::StagArrayRead pa(layout.cell_dm(), p);
+    const ibm::StagArrayWrite ea(layout.cell_dm(), e);
+    for_each_cell([&](PetscInt i, PetscInt j, PetscInt k) { ea.get()[k][j][i][slot] = pa.get()[k][j][i][slot] - exact_at(i, j, k); });
+  }
   if (bc.all_neumann()) {
     PetscScalar sum = 0.0;
     PetscInt size = 0;

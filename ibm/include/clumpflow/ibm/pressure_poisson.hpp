@@ -5,15 +5,14 @@
 /// (A_f face area, delta_f centre-to-centre distance, or half a cell at a Dirichlet face), which
 /// is the product D G of the MAC divergence and gradient and is symmetric after the sign change.
 /// Solved by a PETSc KSP with prefix "ibm_pressure_": CG preconditioned by GAMG by default, relative
-/// tolerance 1e-8; every choice overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, ...).
+/// tolerance 1e-8 on the unpreconditioned residual; every choice overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, ...).
 /// All-Neumann problems carry the constant null space (the mean of f is removed).
-#include <petscdmda.h>
 #include <petscksp.h>
 
 #include <array>
 #include <vector>
 
-#include "clumpflow/ibm/stretched_grid.hpp"
+#include "clumpflow/ibm/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
@@ -35,13 +34,16 @@ struct PoissonSolveStats {
 
 class PressurePoisson {
  public:
-  PressurePoisson(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes, const PressureBoundaries& boundaries);
+  PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries);
   ~PressurePoisson();
   PressurePoisson(const PressurePoisson&) = delete;
   PressurePoisson& operator=(const PressurePoisson&) = delete;
 
-  /// Cell-centred layout (DMDA, star stencil, one ghost layer).
-  [[nodiscard]] DM dm() const { return dm_; }
+  /// The cell DM of the layout (vectors for f and p come from it).
+  [[nodiscard]] DM dm() const { return layout_.cell_dm(); }
+
+  /// The assembled matrix M = -(V div grad) (symmetric positive semi-definite).
+  [[nodiscard]] Mat matrix() const { return matrix_; }
 
   /// Solves div(grad p) = f for p; `rhs` holds f at the cell centres (it is not modified).
   PoissonSolveStats solve(Vec rhs, Vec solution);
@@ -49,9 +51,8 @@ class PressurePoisson {
  private:
   void assemble();
 
-  std::array<StretchedAxis, 3> axes_;
+  const StaggeredLayout& layout_;
   PressureBoundaries boundaries_;
-  DM dm_ = nullptr;
   Mat matrix_ = nullptr;
   KSP ksp_ = nullptr;
   Vec scaled_rhs_ = nullptr;

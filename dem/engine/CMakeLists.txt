@@ -1,0 +1,16 @@
+# The DEM engine (docs/dem.md): rigid multi-sphere clumps from the geometry target, Hertz–Mindlin
+# contacts, walls, cell-list neighbours, NO_SQUISH rotation, time-step checks. Serial for now; no PETSc.
+add_library(clumpflow_dem_engine
+  src/material.cpp
+  src/clump_template.cpp
+  src/particles.cpp
+  src/contact_model.cpp
+  src/walls.cpp
+  src/neighbour_list.cpp
+  src/rigid_body.cpp
+  src/time_step.cpp
+  src/engine.cpp
+)
+add_library(clumpflow::dem_engine ALIAS clumpflow_dem_engine)
+target_include_directories(clumpflow_dem_engine PUBLIC include)
+target_link_libraries(clumpflow_dem_engine PUBLIC clumpflow::geometry clumpflow::core Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt)

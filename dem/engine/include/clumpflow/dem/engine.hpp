@@ -1,0 +1,148 @@
+#pragma once
+/// @brief The DEM engine: rigid multi-sphere clumps, walls, Hertz–Mindlin contacts, and one time step
+/// written as the algorithm (docs/dem.md sec. 4):
+///
+///   kick     v += (h/2) F/m,  L += (h/2) τ                          velocity Verlet (Swope et al., JCP 76, 1982, 637)
+///   drift    x += h v,  q <- NO_SQUISH free rotation over h         (Miller et al., JCP 116, 2002, 8649, eq. 22)
+///   spheres  x_s = x + R(q) s_body                                  rigid clump, no contacts inside a clump
+///   neighbours  rebuild the Verlet list if a sphere moved > skin/2
+///   forces   gravity + Hertz–Mindlin sphere–sphere and sphere–wall   (contact_model.hpp)
+///   kick     v += (h/2) F/m,  L += (h/2) τ
+///
+/// Contact forces use the half-step velocities (as LIGGGHTS). Serial; the data layout (SoA, stable ids,
+/// extract/insert by id, histories keyed by ids) is the one an MPI decomposition needs (docs/dem.md sec. 7).
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "clumpflow/dem/clump_template.hpp"
+#include "clumpflow/dem/contact_history.hpp"
+#include "clumpflow/dem/contact_model.hpp"
+#include "clumpflow/dem/material.hpp"
+#include "clumpflow/dem/neighbour_list.hpp"
+#include "clumpflow/dem/particles.hpp"
+#include "clumpflow/dem/time_step.hpp"
+#include "clumpflow/dem/walls.hpp"
+
+namespace clumpflow::dem {
+
+/// A NaN or infinity appeared in the state: says which particle and step (architecture: numerical guards).
+class NonFiniteStateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EngineSettings {
+  double time_step = 0.0;                                   ///< h, s, > 0
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();        ///< m/s²
+  /// Verlet skin, m; <= 0 picks 0.5 × the smallest sphere radius when the first particle is added.
+  double neighbour_skin = 0.0;
+  ContactSettings contact;
+};
+
+/// What is needed to add a particle. The orientation is that of the template's principal frame
+/// (use ClumpTemplate::principal_orientation to start from the clump-file frame).
+struct ParticleInit {
+  std::size_t template_index = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< centre of mass, m
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();          ///< m/s
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  ///< rad/s, world frame
+};
+
+struct EnergyReport {
+  double translational = 0.0;  ///< Σ ½ m v²
+  double rotational = 0.0;     ///< Σ ½ L·ω
+  double gravitational = 0.0;  ///< −Σ m g·x
+  double elastic = 0.0;        ///< Σ (8/15) E* sqrt(R*) δ^(5/2) over contacts (normal springs only), last force pass
+  [[nodiscard]] double total() const { return translational + rotational + gravitational + elastic; }
+};
+
+class Engine {
+ public:
+  /// Throws InputError for a non-positive time step or an empty material table.
+  Engine(MaterialTable materials, EngineSettings settings);
+
+  /// Returns the template index. Throws InputError if its material index is unknown.
+  std::size_t add_template(ClumpTemplate clump_template);
+  /// Returns the wall id (its index; stable). Throws InputError for an invalid wall.
+  std::size_t add_wall(Wall wall);
+  /// Adds a particle with a new id. Throws InputError for an unknown template or non-finite state.
+  ParticleId add_particle(const ParticleInit& init);
+  /// Adds a particle with its own id (migration hook). Throws InputError if the id is taken or invalid.
+  void insert_particle(const ParticleState& state);
+  /// Removes a particle and returns its state (migration hook). Throws std::out_of_range for an unknown id.
+  ParticleState extract_particle(ParticleId id);
+
+  /// One time step (see the file comment).
+  void step();
+  void run(std::uint64_t steps);
+
+  [[nodiscard]] const Particles& particles() const { return particles_; }
+  [[nodiscard]] const Spheres& spheres() const { return spheres_; }
+  [[nodiscard]] const ClumpTemplate& clump_template(std::size_t index) const { return templates_.at(index); }
+  [[nodiscard]] const std::vector<ClumpTemplate>& templates() const { return templates_; }
+  [[nodiscard]] const std::vector<Wall>& walls() const { return walls_; }
+  [[nodiscard]] const MaterialTable& materials() const { return materials_; }
+  [[nodiscard]] const EngineSettings& settings() const { return settings_; }
+  [[nodiscard]] const NeighbourList& neighbour_list() const;
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] std::uint64_t step_count() const { return step_count_; }
+  /// Index of a particle id, or nullopt.
+  [[nodiscard]] std::optional<std::size_t> index_of(ParticleId id) const { return particles_.index_of(id); }
+
+  void set_velocity(ParticleId id, const Eigen::Vector3d& velocity);
+  void set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_velocity_world);
+
+  /// Energies at the current time (after a full step velocities and positions are synchronous).
+  [[nodiscard]] EnergyReport energy() const;
+  [[nodiscard]] Eigen::Vector3d linear_momentum() const;
+  /// Σ (x × m v + L) about the origin.
+  [[nodiscard]] Eigen::Vector3d angular_momentum() const;
+  /// Touching sphere–sphere and sphere–wall contacts of the last force pass.
+  [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_history_.size(); }
+  [[nodiscard]] std::size_t wall_contact_count() const { return wall_history_.size(); }
+  [[nodiscard]] const ContactHistoryStore& sphere_contacts() const { return sphere_history_; }
+  [[nodiscard]] const ContactHistoryStore& wall_contacts() const { return wall_history_; }
+
+  /// Time-step report against the templates and walls present, at impact velocity v (m/s).
+  [[nodiscard]] TimeStepReport time_step_report(double impact_velocity) const;
+
+ private:
+  // Stages of step(), in order.
+  void kick(double half_step);
+  void drift(double step);
+  void update_spheres();
+  void update_neighbours();
+  void compute_forces(bool update_history);
+  void check_finite() const;
+
+  void prepare();  // sphere arrays, neighbours and forces after particles were added or removed
+  void rebuild_sphere_arrays();
+  void build_neighbours();
+  void add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history);
+  void add_wall_contact(std::uint32_t sphere, std::size_t wall, bool update_history);
+
+  MaterialTable materials_;
+  EngineSettings settings_;
+  std::vector<ClumpTemplate> templates_;
+  std::vector<Wall> walls_;
+  Particles particles_;
+  Spheres spheres_;
+  std::optional<NeighbourList> neighbours_;
+  std::vector<std::vector<std::uint32_t>> wall_candidates_;  // per wall: spheres within r + skin at build
+  ContactHistoryStore sphere_history_;
+  ContactHistoryStore wall_history_;
+  double elastic_energy_ = 0.0;
+  double time_ = 0.0;
+  std::uint64_t step_count_ = 0;
+  ParticleId next_id_ = 1;
+  bool prepared_ = false;
+};
+
+}  // namespace clumpflow::dem

@@ -1,0 +1,78 @@
+#pragma once
+/// @brief Particle and sphere data in structure-of-arrays layout with stable ids.
+///
+/// A particle is a rigid clump (one template); its state is the centre of mass, the orientation q
+/// of its principal frame (body -> world), the velocity and the angular momentum in the world frame.
+/// Index order is not stable (removal swaps the last particle in); ids are, and contact history,
+/// output and (later) MPI migration refer to ids only.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace clumpflow::dem {
+
+using ParticleId = std::uint64_t;
+using SphereId = std::uint64_t;
+
+/// Bits of a SphereId used by the sphere's index inside its clump: sphere id = particle id << 20 | local.
+inline constexpr unsigned kSphereIndexBits = 20;
+inline constexpr std::uint64_t kMaxSpheresPerClump = std::uint64_t{1} << kSphereIndexBits;
+inline constexpr ParticleId kMaxParticleId = (std::uint64_t{1} << (64 - kSphereIndexBits)) - 1;
+
+[[nodiscard]] constexpr SphereId make_sphere_id(ParticleId particle, std::uint32_t local_index) {
+  return (particle << kSphereIndexBits) | local_index;
+}
+[[nodiscard]] constexpr ParticleId particle_of_sphere(SphereId sphere) { return sphere >> kSphereIndexBits; }
+
+/// One particle as a value: what is inserted, extracted and (later) migrated between ranks.
+struct ParticleState {
+  ParticleId id = 0;
+  std::size_t template_index = 0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();                  ///< m, centre of mass
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();     ///< principal frame -> world
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                  ///< m/s
+  Eigen::Vector3d angular_momentum = Eigen::Vector3d::Zero();          ///< kg m²/s, world frame
+};
+
+/// Per-particle arrays. All vectors have size() entries; change them through push_back/swap_remove only.
+struct Particles {
+  std::vector<ParticleId> id;
+  std::vector<std::size_t> template_index;
+  std::vector<Eigen::Vector3d> position;
+  std::vector<Eigen::Quaterniond> orientation;
+  std::vector<Eigen::Vector3d> velocity;
+  std::vector<Eigen::Vector3d> angular_momentum;  ///< world frame
+  std::vector<Eigen::Vector3d> angular_velocity;  ///< world frame, derived from (q, L) after each update
+  std::vector<Eigen::Vector3d> force;             ///< N, world, from the last force evaluation
+  std::vector<Eigen::Vector3d> torque;            ///< N m, world, about the centre of mass
+
+  [[nodiscard]] std::size_t size() const { return id.size(); }
+  /// Appends (force, torque zero; angular velocity to be set by the caller). Returns the index.
+  std::size_t push_back(const ParticleState& state);
+  /// Removes index by moving the last particle into it.
+  void swap_remove(std::size_t index);
+  [[nodiscard]] ParticleState state(std::size_t index) const;
+  [[nodiscard]] std::optional<std::size_t> index_of(ParticleId particle) const;
+
+ private:
+  std::unordered_map<ParticleId, std::size_t> index_of_id_;
+};
+
+/// Per-sphere arrays, regenerated from the particles when particles are added or removed;
+/// positions are refreshed every step from (position, orientation) of the owner.
+struct Spheres {
+  std::vector<SphereId> id;
+  std::vector<std::uint32_t> owner;        ///< particle index
+  std::vector<std::uint32_t> local_index;  ///< index inside the template
+  std::vector<double> radius;              ///< m
+  std::vector<Eigen::Vector3d> position;   ///< m, world
+
+  [[nodiscard]] std::size_t size() const { return id.size(); }
+  void clear();
+};
+
+}  // namespace clumpflow::dem

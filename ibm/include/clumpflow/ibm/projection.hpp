@@ -1,0 +1,34 @@
+#pragma once
+/// @brief The exact discrete projection of the fractional-step method (Chorin 1968; on the MAC grid
+/// Perot 1993): solve D G phi = D u, then u <- u - G phi, so D u = 0 to the Poisson solver's
+/// tolerance. Normal velocities on the domain boundary are left as given (the caller makes their net
+/// flux vanish, or the Poisson problem is incompatible), hence all-Neumann pressure.
+#include <petscdmstag.h>
+
+#include "clumpflow/ibm/mac_operators.hpp"
+#include "clumpflow/ibm/pressure_poisson.hpp"
+
+namespace clumpflow::ibm {
+
+class Projection {
+ public:
+  explicit Projection(const StaggeredLayout& layout);
+  ~Projection();
+  Projection(const Projection&) = delete;
+  Projection& operator=(const Projection&) = delete;
+
+  /// Makes `faces` discretely divergence-free; `phi` receives the potential (for the pressure update).
+  PoissonSolveStats project(Vec faces, Vec phi);
+
+  [[nodiscard]] const MacOperators& operators() const { return operators_; }
+  [[nodiscard]] PressurePoisson& poisson() { return poisson_; }
+
+ private:
+  const StaggeredLayout& layout_;
+  MacOperators operators_;
+  PressurePoisson poisson_;
+  Vec divergence_ = nullptr;
+  Vec gradient_ = nullptr;
+};
+
+}  // namespace clumpflow::ibm

@@ -1,0 +1,58 @@
+#pragma once
+/// @brief The MAC grid of the resolved solver held by PETSc DMStag: one DM with a dof on every
+/// face (the velocity component normal to it) and a compatible DM with a dof in every cell
+/// (pressure), sharing one parallel decomposition so face and cell data of a rank line up.
+/// Cell (i, j, k) has its low faces at the same indices: u at DMSTAG_LEFT, v at DMSTAG_DOWN,
+/// w at DMSTAG_BACK; the rank that owns the last cells of an axis also owns the closing faces.
+#include <petscdmstag.h>
+
+#include <array>
+
+#include "clumpflow/ibm/stretched_grid.hpp"
+
+namespace clumpflow::ibm {
+
+struct OwnedRange {
+  std::array<PetscInt, 3> begin{};  ///< first owned cell per axis
+  std::array<PetscInt, 3> count{};  ///< owned cells per axis
+  std::array<PetscInt, 3> extra{};  ///< 1 where this rank also owns the closing boundary face
+};
+
+class StaggeredLayout {
+ public:
+  StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes);
+  ~StaggeredLayout();
+  StaggeredLayout(const StaggeredLayout&) = delete;
+  StaggeredLayout& operator=(const StaggeredLayout&) = delete;
+
+  [[nodiscard]] DM face_dm() const { return face_dm_; }
+  [[nodiscard]] DM cell_dm() const { return cell_dm_; }
+  [[nodiscard]] const std::array<StretchedAxis, 3>& axes() const { return axes_; }
+  [[nodiscard]] const StretchedAxis& axis(int d) const { return axes_[static_cast<std::size_t>(d)]; }
+  [[nodiscard]] PetscInt cells(int d) const { return static_cast<PetscInt>(axes_[static_cast<std::size_t>(d)].cell_count()); }
+  [[nodiscard]] const OwnedRange& owned() const { return owned_; }
+  /// Slot of the face normal to axis d (0: LEFT, 1: DOWN, 2: BACK) in face_dm arrays.
+  [[nodiscard]] PetscInt face_slot(int d) const { return face_slots_[static_cast<std::size_t>(d)]; }
+  /// Slot of the cell value in cell_dm arrays.
+  [[nodiscard]] PetscInt cell_slot() const { return cell_slot_; }
+
+  [[nodiscard]] double cell_width(int d, PetscInt index) const { return axis(d).width(static_cast<std::size_t>(index)); }
+  [[nodiscard]] double cell_volume(PetscInt i, PetscInt j, PetscInt k) const {
+    return cell_width(0, i) * cell_width(1, j) * cell_width(2, k);
+  }
+  /// Area of the face normal to axis d at the low side of cell (i, j, k).
+  [[nodiscard]] double face_area(int d, const std::array<PetscInt, 3>& cell) const;
+
+ private:
+  std::array<StretchedAxis, 3> axes_;
+  DM face_dm_ = nullptr;
+  DM cell_dm_ = nullptr;
+  OwnedRange owned_;
+  std::array<PetscInt, 3> face_slots_{};
+  PetscInt cell_slot_ = 0;
+};
+
+/// DMStag location of the low face normal to axis d.
+[[nodiscard]] DMStagStencilLocation low_face_location(int d);
+
+}  // namespace clumpflow::ibm

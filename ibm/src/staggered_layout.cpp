@@ -1,0 +1,32 @@
+#include "clumpflow/ibm/staggered_layout.hpp"
+
+#include "clumpflow/ibm/petsc_check.hpp"
+
+namespace clumpflow::ibm {
+
+DMStagStencilLocation low_face_location(int d) { return d == 0 ? DMSTAG_LEFT : d == 1 ? DMSTAG_DOWN : DMSTAG_BACK; }
+
+StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes) : axes_(axes) {
+  // faces carry one dof (dof2 = 1); star stencil of width 1 gives each rank the neighbouring faces it needs
+  CLUMPFLOW_PETSC(DMStagCreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, cells(0), cells(1), cells(2), PETSC_DECIDE,
+                                 PETSC_DECIDE, PETSC_DECIDE, 0, 0, 1, 0, DMSTAG_STENCIL_STAR, 1, nullptr, nullptr, nullptr, &face_dm_));
+  CLUMPFLOW_PETSC(DMSetUp(face_dm_));
+  CLUMPFLOW_PETSC(DMStagCreateCompatibleDMStag(face_dm_, 0, 0, 0, 1, &cell_dm_));
+  CLUMPFLOW_PETSC(DMSetUp(cell_dm_));
+  CLUMPFLOW_PETSC(DMStagGetCorners(face_dm_, &owned_.begin[0], &owned_.begin[1], &owned_.begin[2], &owned_.count[0], &owned_.count[1],
+                                   &owned_.count[2], &owned_.extra[0], &owned_.extra[1], &owned_.extra[2]));
+  for (int d = 0; d < 3; ++d) CLUMPFLOW_PETSC(DMStagGetLocationSlot(face_dm_, low_face_location(d), 0, &face_slots_[static_cast<std::size_t>(d)]));
+  CLUMPFLOW_PETSC(DMStagGetLocationSlot(cell_dm_, DMSTAG_ELEMENT, 0, &cell_slot_));
+}
+
+StaggeredLayout::~StaggeredLayout() {
+  DMDestroy(&cell_dm_);
+  DMDestroy(&face_dm_);
+}
+
+double StaggeredLayout::face_area(int d, const std::array<PetscInt, 3>& cell) const {
+  const int a = (d + 1) % 3, b = (d + 2) % 3;
+  return cell_width(a, cell[static_cast<std::size_t>(a)]) * cell_width(b, cell[static_cast<std::size_t>(b)]);
+}
+
+}  // namespace clumpflow::ibm
