@@ -6,6 +6,8 @@ add_library(clumpflow_ibm
   src/pressure_poisson.cpp
   src/mac_operators.cpp
   src/projection.cpp
+  src/momentum_operators.cpp
+  src/fractional_step.cpp
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)

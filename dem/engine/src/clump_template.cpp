@@ -14,9 +14,14 @@ Eigen::Quaterniond ClumpTemplate::principal_orientation(const Eigen::Quaterniond
   return (clump_frame_orientation * Eigen::Quaterniond(principal_axes)).normalized();
 }
 
-ClumpTemplate make_clump_template(const geometry::Clump& clump, std::size_t material_index, double density) {
+ClumpTemplate make_clump_template(const geometry::Clump& clump, const MaterialTable& materials,
+                                  std::size_t material_index) {
   const std::string source = fmt::format("clump template '{}'", clump.name);
   geometry::validate_clump(clump, source);
+  if (material_index >= materials.size())
+    throw_input_error(source, "material", fmt::format("{}", material_index),
+                      fmt::format("a material index below {}", materials.size()));
+  const double density = materials[material_index].density;
   if (!std::isfinite(density) || density <= 0.0)
     throw_input_error(source, "density", fmt::format("{}", density), "a particle density > 0 (kg/m^3)");
   if (clump.spheres.size() >= kMaxSpheresPerClump)
@@ -43,11 +48,12 @@ ClumpTemplate make_clump_template(const geometry::Clump& clump, std::size_t mate
   return result;
 }
 
-ClumpTemplate make_sphere_template(double radius, std::size_t material_index, double density, const std::string& name) {
+ClumpTemplate make_sphere_template(double radius, const MaterialTable& materials, std::size_t material_index,
+                                   const std::string& name) {
   geometry::Clump clump;
   clump.name = name;
   clump.spheres = {{Eigen::Vector3d::Zero(), radius}};
-  return make_clump_template(clump, material_index, density);
+  return make_clump_template(clump, materials, material_index);
 }
 
 }  // namespace clumpflow::dem

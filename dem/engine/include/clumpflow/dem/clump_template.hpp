@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "clumpflow/dem/material.hpp"
 #include "clumpflow/geometry/clump.hpp"
 
 namespace clumpflow::dem {
@@ -34,13 +35,14 @@ struct ClumpTemplate {
   [[nodiscard]] Eigen::Quaterniond principal_orientation(const Eigen::Quaterniond& clump_frame_orientation) const;
 };
 
-/// Makes the template of `clump` with material `material_index` of density `density` (kg/m³).
-/// Throws InputError (naming the clump) for an invalid clump or density, or more than 2^20 spheres.
-[[nodiscard]] ClumpTemplate make_clump_template(const geometry::Clump& clump, std::size_t material_index,
-                                                double density);
+/// Makes the template of `clump` made of material `material_index` (its density gives the mass).
+/// Throws InputError (naming the clump) for an invalid clump, an unknown material or one of density <= 0,
+/// or 2^20 spheres or more.
+[[nodiscard]] ClumpTemplate make_clump_template(const geometry::Clump& clump, const MaterialTable& materials,
+                                                std::size_t material_index);
 
 /// One sphere of radius `radius` as a template (a single sphere is a one-sphere clump).
-[[nodiscard]] ClumpTemplate make_sphere_template(double radius, std::size_t material_index, double density,
-                                                 const std::string& name = "sphere");
+[[nodiscard]] ClumpTemplate make_sphere_template(double radius, const MaterialTable& materials,
+                                                 std::size_t material_index, const std::string& name = "sphere");
 
 }  // namespace clumpflow::dem

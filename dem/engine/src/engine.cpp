@@ -1,0 +1,360 @@
+#include "clumpflow/dem/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fmt/format.h>
+#include <limits>
+#include <stdexcept>
+
+#include "clumpflow/core/input_error.hpp"
+#include "clumpflow/dem/rigid_body.hpp"
+
+namespace clumpflow::dem {
+namespace {
+
+std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
+
+/// True if a sphere centred at `centre` of radius `radius` may touch the wall before it moves by `skin`.
+bool wall_candidate(const WallShape& shape, const Eigen::Vector3d& centre, double radius, double skin) {
+  WallShape widened = shape;
+  if (auto* cylinder = std::get_if<CylinderWall>(&widened)) {
+    cylinder->axial_min -= skin;
+    cylinder->axial_max += skin;
+  }
+  const WallProximity proximity = wall_proximity(widened, centre);
+  return proximity.applicable && proximity.distance < radius + skin;
+}
+
+}  // namespace
+
+Engine::Engine(MaterialTable materials, EngineSettings settings)
+    : materials_(std::move(materials)), settings_(std::move(settings)) {
+  if (!std::isfinite(settings_.time_step) || settings_.time_step <= 0.0)
+    throw_input_error("dem settings", "time_step", fmt::format("{}", settings_.time_step), "a time step > 0 (s)");
+  if (!settings_.gravity.allFinite())
+    throw_input_error("dem settings", "gravity", vector_text(settings_.gravity), "a finite vector (m/s^2)");
+  if (std::isnan(settings_.neighbour_skin))
+    throw_input_error("dem settings", "neighbour_skin", "nan", "a skin > 0 (m), or <= 0 for automatic");
+  if (materials_.size() == 0) throw_input_error("dem settings", "materials", "none", "at least one material");
+}
+
+std::size_t Engine::add_template(ClumpTemplate clump_template) {
+  const std::string source = fmt::format("clump template '{}'", clump_template.name);
+  if (clump_template.material >= materials_.size())
+    throw_input_error(source, "material", fmt::format("{}", clump_template.material),
+                      fmt::format("a material index below {}", materials_.size()));
+  if (clump_template.sphere_count() == 0 || clump_template.sphere_offsets.size() != clump_template.sphere_count())
+    throw_input_error(source, "spheres", fmt::format("{}", clump_template.sphere_count()), "at least one sphere");
+  if (!(clump_template.mass > 0.0) || !std::isfinite(clump_template.mass) ||
+      !(clump_template.principal_inertia.array() > 0.0).all() || !clump_template.principal_inertia.allFinite())
+    throw_input_error(source, "mass", fmt::format("{} kg, inertia {}", clump_template.mass,
+                                                  vector_text(clump_template.principal_inertia)),
+                      "a positive finite mass and principal moments");
+  templates_.push_back(std::move(clump_template));
+  return templates_.size() - 1;
+}
+
+std::size_t Engine::add_wall(Wall wall) {
+  validate_wall(wall);
+  if (wall.material >= materials_.size())
+    throw_input_error(fmt::format("wall '{}'", wall.name), "material", fmt::format("{}", wall.material),
+                      fmt::format("a material index below {}", materials_.size()));
+  walls_.push_back(std::move(wall));
+  prepared_ = false;
+  return walls_.size() - 1;
+}
+
+ParticleId Engine::add_particle(const ParticleInit& init) {
+  if (init.template_index >= templates_.size())
+    throw_input_error("particle", "template", fmt::format("{}", init.template_index),
+                      fmt::format("a template index below {}", templates_.size()));
+  if (!init.position.allFinite() || !init.velocity.allFinite() || !init.angular_velocity.allFinite() ||
+      !init.orientation.coeffs().allFinite() || init.orientation.norm() == 0.0)
+    throw_input_error("particle", "state", vector_text(init.position), "a finite position, orientation and velocities");
+  ParticleState state;
+  state.id = next_id_;
+  state.template_index = init.template_index;
+  state.position = init.position;
+  state.orientation = init.orientation.normalized();
+  state.velocity = init.velocity;
+  state.angular_momentum = dem::angular_momentum_world(state.orientation, init.angular_velocity,
+                                                       templates_[init.template_index].principal_inertia);
+  insert_particle(state);
+  return state.id;
+}
+
+void Engine::insert_particle(const ParticleState& state) {
+  if (state.id == 0 || state.id > kMaxParticleId || particles_.index_of(state.id))
+    throw_input_error("particle", "id", fmt::format("{}", state.id),
+                      fmt::format("an unused id in [1, {}]", kMaxParticleId));
+  if (state.template_index >= templates_.size())
+    throw_input_error("particle", "template", fmt::format("{}", state.template_index),
+                      fmt::format("a template index below {}", templates_.size()));
+  const std::size_t index = particles_.push_back(state);
+  particles_.orientation[index].normalize();
+  particles_.angular_velocity[index] = angular_velocity_world(
+      particles_.orientation[index], state.angular_momentum, templates_[state.template_index].principal_inertia);
+  next_id_ = std::max(next_id_, state.id + 1);
+  prepared_ = false;
+}
+
+ParticleState Engine::extract_particle(ParticleId id) {
+  const auto index = particles_.index_of(id);
+  if (!index) throw std::out_of_range(fmt::format("extract_particle: no particle with id {}", id));
+  ParticleState state = particles_.state(*index);
+  particles_.swap_remove(*index);
+  prepared_ = false;
+  return state;
+}
+
+void Engine::set_velocity(ParticleId id, const Eigen::Vector3d& velocity) {
+  const auto index = particles_.index_of(id);
+  if (!index) throw std::out_of_range(fmt::format("set_velocity: no particle with id {}", id));
+  particles_.velocity[*index] = velocity;
+}
+
+void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_velocity_world_frame) {
+  const auto index = particles_.index_of(id);
+  if (!index) throw std::out_of_range(fmt::format("set_angular_velocity: no particle with id {}", id));
+  const Eigen::Vector3d& inertia = templates_[particles_.template_index[*index]].principal_inertia;
+  particles_.angular_momentum[*index] =
+      dem::angular_momentum_world(particles_.orientation[*index], angular_velocity_world_frame, inertia);
+  particles_.angular_velocity[*index] = angular_velocity_world_frame;
+}
+
+const NeighbourList& Engine::neighbour_list() const {
+  if (!neighbours_) throw std::logic_error("Engine::neighbour_list: no list before the first step");
+  return *neighbours_;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// The time step (engine.hpp file comment; docs/dem.md sec. 4).
+
+void Engine::step() {
+  if (!prepared_) prepare();
+  const double h = settings_.time_step;
+  kick(0.5 * h);
+  drift(h);
+  update_spheres();
+  update_neighbours();
+  compute_forces(true);
+  kick(0.5 * h);
+  time_ += h;
+  ++step_count_;
+  check_finite();
+}
+
+void Engine::run(std::uint64_t steps) {
+  for (std::uint64_t s = 0; s < steps; ++s) step();
+}
+
+// Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002 eq. 17
+// in space-frame form): v += (h/2) F/m, L += (h/2) τ.
+void Engine::kick(double half_step) {
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    particles_.velocity[p] += (half_step / t.mass) * particles_.force[p];
+    particles_.angular_momentum[p] += half_step * particles_.torque[p];
+    particles_.angular_velocity[p] =
+        angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+  }
+}
+
+// x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
+void Engine::drift(double step) {
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    particles_.position[p] += step * particles_.velocity[p];
+    no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
+    particles_.angular_velocity[p] =
+        angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+  }
+}
+
+// x_s = x + R(q) s_body for every sphere (spheres are stored particle by particle, in template order).
+void Engine::update_spheres() {
+  std::size_t s = 0;
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    const Eigen::Matrix3d rotation = particles_.orientation[p].toRotationMatrix();
+    for (const Eigen::Vector3d& offset : t.sphere_offsets) spheres_.position[s++] = particles_.position[p] + rotation * offset;
+  }
+}
+
+void Engine::update_neighbours() {
+  if (neighbours_->needs_rebuild(spheres_.position)) build_neighbours();
+}
+
+void Engine::compute_forces(bool update_history) {
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    particles_.force[p] = templates_[particles_.template_index[p]].mass * settings_.gravity;
+    particles_.torque[p].setZero();
+  }
+  elastic_energy_ = 0.0;
+  for (const auto& [a, b] : neighbours_->pairs()) add_sphere_contact(a, b, update_history);
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+  sphere_history_.end_pass();
+  wall_history_.end_pass();
+}
+
+void Engine::check_finite() const {
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const char* what = nullptr;
+    if (!particles_.position[p].allFinite()) what = "position";
+    else if (!particles_.velocity[p].allFinite()) what = "velocity";
+    else if (!particles_.force[p].allFinite()) what = "force";
+    else if (!particles_.torque[p].allFinite()) what = "torque";
+    else if (!particles_.angular_momentum[p].allFinite() || !particles_.orientation[p].coeffs().allFinite())
+      what = "rotation state";
+    if (what != nullptr)
+      throw NonFiniteStateError(fmt::format("DEM step {} (t = {} s): particle id {} has a non-finite {} "
+                                            "(position {})",
+                                            step_count_, time_, particles_.id[p], what,
+                                            vector_text(particles_.position[p])));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Set-up after particles or walls changed.
+
+void Engine::prepare() {
+  rebuild_sphere_arrays();
+  update_spheres();
+  build_neighbours();
+  compute_forces(false);  // forces of the current state; springs are not advanced (no time passes)
+  prepared_ = true;
+}
+
+void Engine::rebuild_sphere_arrays() {
+  spheres_.clear();
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    for (std::size_t k = 0; k < t.sphere_count(); ++k) {
+      spheres_.id.push_back(make_sphere_id(particles_.id[p], static_cast<std::uint32_t>(k)));
+      spheres_.owner.push_back(static_cast<std::uint32_t>(p));
+      spheres_.local_index.push_back(static_cast<std::uint32_t>(k));
+      spheres_.radius.push_back(t.sphere_radii[k]);
+    }
+  }
+  spheres_.position.assign(spheres_.id.size(), Eigen::Vector3d::Zero());
+}
+
+void Engine::build_neighbours() {
+  if (!neighbours_) {
+    double skin = settings_.neighbour_skin;
+    if (skin <= 0.0) {
+      double smallest = std::numeric_limits<double>::infinity();
+      for (const ClumpTemplate& t : templates_) smallest = std::min(smallest, t.smallest_sphere_radius);
+      skin = std::isfinite(smallest) ? 0.5 * smallest : 1.0;
+    }
+    neighbours_.emplace(skin);
+  }
+  neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
+  wall_candidates_.assign(walls_.size(), {});
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    for (std::size_t s = 0; s < spheres_.size(); ++s)
+      if (wall_candidate(walls_[w].shape, spheres_.position[s], spheres_.radius[s], neighbours_->skin()))
+        wall_candidates_[w].push_back(static_cast<std::uint32_t>(s));
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Contacts. The normal n points from the second body to the first; the contact point is the middle of
+// the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
+
+void Engine::add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history) {
+  if (spheres_.id[a] > spheres_.id[b]) std::swap(a, b);  // history frame: first = smaller sphere id
+  const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
+  const double radius_sum = spheres_.radius[a] + spheres_.radius[b];
+  const double distance_squared = separation.squaredNorm();
+  if (distance_squared >= radius_sum * radius_sum) return;
+  const double distance = std::sqrt(distance_squared);
+  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation / distance) : Eigen::Vector3d::UnitX();
+
+  const std::uint32_t pa = spheres_.owner[a];
+  const std::uint32_t pb = spheres_.owner[b];
+  const ClumpTemplate& ta = templates_[particles_.template_index[pa]];
+  const ClumpTemplate& tb = templates_[particles_.template_index[pb]];
+  ContactKinematics contact;
+  contact.normal = normal;
+  contact.overlap = radius_sum - distance;
+  contact.effective_radius = spheres_.radius[a] * spheres_.radius[b] / radius_sum;
+  contact.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);
+  const Eigen::Vector3d point = spheres_.position[a] - (spheres_.radius[a] - 0.5 * contact.overlap) * normal;
+  const Eigen::Vector3d arm_a = point - particles_.position[pa];
+  const Eigen::Vector3d arm_b = point - particles_.position[pb];
+  contact.relative_velocity = (particles_.velocity[pa] + particles_.angular_velocity[pa].cross(arm_a)) -
+                              (particles_.velocity[pb] + particles_.angular_velocity[pb].cross(arm_b));
+  contact.relative_angular_velocity = particles_.angular_velocity[pa] - particles_.angular_velocity[pb];
+
+  ContactHistory& history = sphere_history_.touch({spheres_.id[a], spheres_.id[b]});
+  const ContactForces f = hertz_mindlin(contact, materials_.pair(ta.material, tb.material), settings_.contact,
+                                        settings_.time_step, update_history, history);
+  particles_.force[pa] += f.force;
+  particles_.force[pb] -= f.force;
+  particles_.torque[pa] += arm_a.cross(f.force) + f.rolling_torque;
+  particles_.torque[pb] -= arm_b.cross(f.force) + f.rolling_torque;
+  elastic_energy_ += f.elastic_energy;
+}
+
+void Engine::add_wall_contact(std::uint32_t s, std::size_t w, bool update_history) {
+  const WallProximity proximity = wall_proximity(walls_[w].shape, spheres_.position[s]);
+  const double radius = spheres_.radius[s];
+  if (!proximity.applicable || proximity.distance >= radius) return;
+  const std::uint32_t p = spheres_.owner[s];
+  const ClumpTemplate& t = templates_[particles_.template_index[p]];
+  ContactKinematics contact;
+  contact.normal = proximity.normal;
+  contact.overlap = radius - proximity.distance;
+  contact.effective_radius = radius;
+  contact.effective_mass = t.mass;
+  const Eigen::Vector3d point = spheres_.position[s] - (radius - 0.5 * contact.overlap) * proximity.normal;
+  const Eigen::Vector3d arm = point - particles_.position[p];
+  contact.relative_velocity = particles_.velocity[p] + particles_.angular_velocity[p].cross(arm);
+  contact.relative_angular_velocity = particles_.angular_velocity[p];
+
+  ContactHistory& history = wall_history_.touch({spheres_.id[s], static_cast<std::uint64_t>(w)});
+  const ContactForces f = hertz_mindlin(contact, materials_.pair(t.material, walls_[w].material), settings_.contact,
+                                        settings_.time_step, update_history, history);
+  particles_.force[p] += f.force;
+  particles_.torque[p] += arm.cross(f.force) + f.rolling_torque;
+  elastic_energy_ += f.elastic_energy;
+}
+
+// ---------------------------------------------------------------------------------------------------
+// Diagnostics.
+
+EnergyReport Engine::energy() const {
+  EnergyReport report;
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    report.translational += 0.5 * t.mass * particles_.velocity[p].squaredNorm();
+    report.rotational +=
+        rotational_kinetic_energy(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+    report.gravitational -= t.mass * settings_.gravity.dot(particles_.position[p]);
+  }
+  report.elastic = elastic_energy_;
+  return report;
+}
+
+Eigen::Vector3d Engine::linear_momentum() const {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (std::size_t p = 0; p < particles_.size(); ++p)
+    total += templates_[particles_.template_index[p]].mass * particles_.velocity[p];
+  return total;
+}
+
+Eigen::Vector3d Engine::angular_momentum() const {
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const double mass = templates_[particles_.template_index[p]].mass;
+    total += particles_.position[p].cross(mass * particles_.velocity[p]) + particles_.angular_momentum[p];
+  }
+  return total;
+}
+
+TimeStepReport Engine::time_step_report(double impact_velocity) const {
+  return dem::time_step_report(settings_.time_step, impact_velocity, materials_, templates_, walls_);
+}
+
+}  // namespace clumpflow::dem

@@ -1,0 +1,52 @@
+#pragma once
+/// @brief Incompressible Navier-Stokes time step on the MAC grid, per unit density:
+///   predict  (I - dt nu/2 L) u* = u^n + dt [ -(3/2 N^n - 1/2 N^(n-1)) + nu/2 L u^n - G p^n ]
+///            (Crank-Nicolson viscous, Adams-Bashforth 2 convection; Euler convection on the first step)
+///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
+///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
+///            van Kan 1986)
+/// The viscous system is solved by a KSP with prefix "ibm_velocity_" (GMRES + block Jacobi/ILU by default,
+/// relative tolerance 1e-10), the pressure by "ibm_pressure_" (projection.hpp). One PETSc log stage per stage.
+#include <petscksp.h>
+
+#include "clumpflow/ibm/projection.hpp"
+
+namespace clumpflow::ibm {
+
+struct StepStats {
+  PetscInt velocity_iterations = 0;
+  PetscInt pressure_iterations = 0;
+};
+
+class FractionalStep {
+ public:
+  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step);
+  ~FractionalStep();
+  FractionalStep(const FractionalStep&) = delete;
+  FractionalStep& operator=(const FractionalStep&) = delete;
+
+  /// Face velocity and cell pressure of the current time level (set them to start).
+  [[nodiscard]] Vec velocity() const { return velocity_; }
+  [[nodiscard]] Vec pressure() const { return pressure_; }
+
+  StepStats step();
+  [[nodiscard]] double time() const { return time_; }
+
+ private:
+  void predict(StepStats& stats);
+  void project_and_correct(StepStats& stats);
+
+  const StaggeredLayout& layout_;
+  double viscosity_;
+  double dt_;
+  double time_ = 0.0;
+  bool first_step_ = true;
+  Projection projection_;
+  Mat helmholtz_ = nullptr;
+  KSP velocity_ksp_ = nullptr;
+  Vec velocity_ = nullptr, pressure_ = nullptr;
+  Vec convection_ = nullptr, convection_old_ = nullptr, rhs_ = nullptr, work_ = nullptr, phi_ = nullptr, pressure_gradient_ = nullptr;
+  PetscLogStage predict_stage_ = 0, project_stage_ = 0;
+};
+
+}  // namespace clumpflow::ibm

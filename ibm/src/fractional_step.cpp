@@ -1,0 +1,66 @@
+#include "clumpflow/ibm/fractional_step.hpp"
+
+#include "clumpflow/ibm/momentum_operators.hpp"
+#include "clumpflow/ibm/petsc_check.hpp"
+
+namespace clumpflow::ibm {
+
+FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step)
+    : layout_(layout), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout) {
+  helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_);
+  CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
+  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, "ibm_velocity_"));
+  CLUMPFLOW_PETSC(KSPSetOperators(velocity_ksp_, helmholtz_, helmholtz_));
+  CLUMPFLOW_PETSC(KSPSetType(velocity_ksp_, KSPGMRES));
+  CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
+  CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(velocity_ksp_, PETSC_TRUE));
+  CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
+  for (Vec* v : {&velocity_, &convection_, &convection_old_, &rhs_, &work_, &pressure_gradient_}) {
+    CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
+  }
+  for (Vec* v : {&pressure_, &phi_}) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), v));
+  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm predict", &predict_stage_));
+  if (predict_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm predict", &predict_stage_));
+  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm project", &project_stage_));
+  if (project_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm project", &project_stage_));
+}
+
+FractionalStep::~FractionalStep() {
+  KSPDestroy(&velocity_ksp_);
+  MatDestroy(&helmholtz_);
+  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &work_, &phi_, &pressure_gradient_}) VecDestroy(v);
+}
+
+// (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2
+void FractionalStep::predict(StepStats& stats) {
+  CLUMPFLOW_PETSC(PetscLogStagePush(predict_stage_));
+  convective_term(layout_, velocity_, convection_);
+  if (first_step_) CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
+  CLUMPFLOW_PETSC(MatMult(helmholtz_, velocity_, rhs_));
+  CLUMPFLOW_PETSC(VecAXPBY(rhs_, 2.0, -1.0, velocity_));                   // 2 u - A u
+  CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
+  projection_.operators().gradient(pressure_, pressure_gradient_);
+  CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
+  CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
+  CLUMPFLOW_PETSC(KSPGetIterationNumber(velocity_ksp_, &stats.velocity_iterations));
+  CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
+  CLUMPFLOW_PETSC(PetscLogStagePop());
+}
+
+void FractionalStep::project_and_correct(StepStats& stats) {
+  CLUMPFLOW_PETSC(PetscLogStagePush(project_stage_));
+  stats.pressure_iterations = projection_.project(velocity_, phi_).iterations;  // u = u* - G phi
+  CLUMPFLOW_PETSC(VecAXPY(pressure_, 1.0 / dt_, phi_));                        // p += phi / dt
+  CLUMPFLOW_PETSC(PetscLogStagePop());
+}
+
+StepStats FractionalStep::step() {
+  StepStats stats;
+  predict(stats);
+  project_and_correct(stats);
+  first_step_ = false;
+  time_ += dt_;
+  return stats;
+}
+
+}  // namespace clumpflow::ibm

@@ -1,0 +1,113 @@
+#include "clumpflow/ibm/momentum_operators.hpp"
+
+#include <vector>
+
+#include "clumpflow/ibm/face_loops.hpp"
+#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/ibm/stag_arrays.hpp"
+
+namespace clumpflow::ibm {
+namespace {
+
+DMStagStencil face_stencil(int d, const Index3& index) {
+  DMStagStencil s{};
+  s.loc = low_face_location(d);
+  s.i = index[0], s.j = index[1], s.k = index[2], s.c = 0;
+  return s;
+}
+
+double centre_distance(const StretchedAxis& axis, PetscInt upper) {
+  return axis.centre(static_cast<std::size_t>(upper)) - axis.centre(static_cast<std::size_t>(upper - 1));
+}
+
+/// Linear interpolation weight of the value at centre `upper` for position x between centres upper-1 and upper.
+double upper_weight(const StretchedAxis& axis, PetscInt upper, double x) {
+  return (x - axis.centre(static_cast<std::size_t>(upper - 1))) / centre_distance(axis, upper);
+}
+
+}  // namespace
+
+Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha) {
+  Mat matrix = nullptr;
+  CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_dm(), &matrix));
+  for (int d = 0; d < 3; ++d) {
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      const DMStagStencil row = face_stencil(d, f);
+      std::vector<DMStagStencil> columns{row};
+      std::vector<PetscScalar> values{1.0};
+      if (!is_boundary_face(layout, d, f)) {
+        for (int a = 0; a < 3; ++a) {
+          const auto& axis = layout.axis(a);
+          const PetscInt m = f[static_cast<std::size_t>(a)];
+          double width = 0.0, low = 0.0, high = 0.0;  // control-volume width and neighbour distances
+          if (a == d) {
+            width = centre_distance(axis, m);
+            low = axis.width(static_cast<std::size_t>(m - 1));
+            high = axis.width(static_cast<std::size_t>(m));
+          } else {
+            // free-slip wall: a mirror ghost one cell width away with the same value (zero flux, but it sets the
+            // width), so the three-point second difference 2[(u+ - u)/d+ - (u - u-)/d-]/(d+ + d-) stays consistent
+            const double cell = axis.width(static_cast<std::size_t>(m));
+            low = m > 0 ? centre_distance(axis, m) : cell;
+            high = m + 1 < layout.cells(a) ? centre_distance(axis, m + 1) : cell;
+            width = 0.5 * (low + high);
+          }
+          const std::array<bool, 2> wall = {a != d && m == 0, a != d && m + 1 == layout.cells(a)};
+          for (const auto& [distance, step] : {std::pair{low, PetscInt{-1}}, std::pair{high, PetscInt{1}}}) {
+            if (wall[step < 0 ? 0 : 1]) continue;  // the mirror ghost equals u: no contribution
+            const double coefficient = alpha / (distance * width);  // alpha * d/dx (d/dx) in flux form
+            values[0] += coefficient;
+            columns.push_back(face_stencil(d, shifted(f, a, step)));
+            values.push_back(-coefficient);
+          }
+        }
+      }
+      CLUMPFLOW_PETSC(DMStagMatSetValuesStencil(layout.face_dm(), matrix, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(),
+                                                values.data(), INSERT_VALUES));
+    });
+  }
+  CLUMPFLOW_PETSC(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+  CLUMPFLOW_PETSC(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
+  return matrix;
+}
+
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result) {
+  const StagArrayRead u_array(layout.face_dm(), velocity);
+  const StagArrayWrite n_array(layout.face_dm(), result);
+  const auto u = u_array.get();
+  const auto n = n_array.get();
+  auto value = [&](int d, const Index3& f) { return u[f[2]][f[1]][f[0]][layout.face_slot(d)]; };
+  for (int d = 0; d < 3; ++d) {
+    const auto& axis_d = layout.axis(d);
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      double total = 0.0;
+      if (!is_boundary_face(layout, d, f)) {
+        const PetscInt fd = f[static_cast<std::size_t>(d)];
+        // d(u_d u_d)/dx_d between the centres of cells fd-1 and fd (midpoints of neighbouring faces)
+        const double centre_high = 0.5 * (value(d, f) + value(d, shifted(f, d, 1)));
+        const double centre_low = 0.5 * (value(d, shifted(f, d, -1)) + value(d, f));
+        total += (centre_high * centre_high - centre_low * centre_low) / centre_distance(axis_d, fd);
+        const double x_d = axis_d.faces[static_cast<std::size_t>(fd)];
+        for (int a = 0; a < 3; ++a) {
+          if (a == d) continue;
+          const auto& axis_a = layout.axis(a);
+          const PetscInt m = f[static_cast<std::size_t>(a)];
+          // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
+          auto flux = [&](PetscInt side) {
+            if (side == 0 || side == layout.cells(a)) return 0.0;  // wall: u_a = 0
+            const Index3 at_side = shifted(f, a, side - m);            // a-index = side, same d-index
+            const double w = upper_weight(axis_d, fd, x_d);
+            const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
+            const double wa = upper_weight(axis_a, side, axis_a.faces[static_cast<std::size_t>(side)]);
+            const double carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
+            return transport * carried;
+          };
+          total += (flux(m + 1) - flux(m)) / axis_a.width(static_cast<std::size_t>(m));
+        }
+      }
+      n[f[2]][f[1]][f[0]][layout.face_slot(d)] = total;
+    });
+  }
+}
+
+}  // namespace clumpflow::ibm

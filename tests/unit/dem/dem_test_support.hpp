@@ -1,0 +1,88 @@
+#pragma once
+/// @brief Small builders shared by the DEM unit tests (materials, a one-particle engine, impact runs).
+#include <Eigen/Core>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <numbers>
+
+#include "clumpflow/dem/engine.hpp"
+
+namespace clumpflow::dem::test {
+
+inline constexpr double kPi = std::numbers::pi;
+
+inline Material make_material(const char* name, double youngs_modulus, double poisson_ratio, double density,
+                              double restitution = 1.0, double friction = 0.0, double rolling_friction = 0.0) {
+  Material m;
+  m.name = name;
+  m.youngs_modulus = youngs_modulus;
+  m.poisson_ratio = poisson_ratio;
+  m.density = density;
+  m.restitution = restitution;
+  m.friction = friction;
+  m.rolling_friction = rolling_friction;
+  return m;
+}
+
+/// Closed-form Hertz impact (Johnson, Contact Mechanics 1985, sec. 11.4), written out here
+/// independently of the library's time_step.hpp.
+struct HertzImpact {
+  double max_overlap = 0.0;
+  double max_force = 0.0;
+  double duration = 0.0;
+};
+inline HertzImpact hertz_impact(double effective_youngs_modulus, double effective_radius, double effective_mass,
+                                double velocity) {
+  HertzImpact h;
+  h.max_overlap = std::pow(15.0 * effective_mass * velocity * velocity /
+                               (16.0 * effective_youngs_modulus * std::sqrt(effective_radius)),
+                           0.4);
+  h.max_force = 4.0 / 3.0 * effective_youngs_modulus * std::sqrt(effective_radius) * std::pow(h.max_overlap, 1.5);
+  // t_c = 2 ∫₀¹ dx / sqrt(1 − x^(5/2)) δ_max / v = 2 (2/5) B(2/5, 1/2) δ_max / v = 2.9432 δ_max / v
+  h.duration = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9) * h.max_overlap / velocity;
+  return h;
+}
+
+/// What a run through one collision measured.
+struct ImpactRecord {
+  double max_overlap = 0.0;
+  double max_force = 0.0;       ///< |F·n| on the first particle (no gravity in these runs)
+  double contact_start = std::numeric_limits<double>::quiet_NaN();  ///< s, interpolated zero of the overlap
+  double contact_end = std::numeric_limits<double>::quiet_NaN();
+  [[nodiscard]] double duration() const { return contact_end - contact_start; }
+};
+
+/// Steps `engine` until the signed overlap(engine) has been positive and is negative again (plus a few
+/// steps), interpolating the contact start and end linearly between steps.
+inline ImpactRecord run_through_impact(Engine& engine, const std::function<double(const Engine&)>& overlap,
+                                       const std::function<double(const Engine&)>& normal_force,
+                                       std::uint64_t max_steps) {
+  ImpactRecord record;
+  double previous_overlap = overlap(engine);
+  double previous_time = engine.time();
+  bool in_contact = previous_overlap > 0.0;
+  for (std::uint64_t s = 0; s < max_steps; ++s) {
+    engine.step();
+    const double now = overlap(engine);
+    const double t = engine.time();
+    if (!in_contact && now > 0.0) {
+      in_contact = true;
+      record.contact_start = previous_time + (t - previous_time) * (0.0 - previous_overlap) / (now - previous_overlap);
+    }
+    if (in_contact) {
+      record.max_overlap = std::max(record.max_overlap, now);
+      record.max_force = std::max(record.max_force, normal_force(engine));
+      if (now < 0.0) {
+        record.contact_end = previous_time + (t - previous_time) * (0.0 - previous_overlap) / (now - previous_overlap);
+        engine.run(3);
+        return record;
+      }
+    }
+    previous_overlap = now;
+    previous_time = t;
+  }
+  return record;
+}
+
+}  // namespace clumpflow::dem::test
