@@ -6,6 +6,7 @@ add_library(clumpflow_ibm
   src/pressure_poisson.cpp
   src/mac_operators.cpp
   src/projection.cpp
+  src/flow_boundaries.cpp
   src/momentum_operators.cpp
   src/fractional_step.cpp
 )

@@ -1,13 +1,17 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 
 #include "clumpflow/ibm/momentum_operators.hpp"
+#include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
 
-FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step)
-    : layout_(layout), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout) {
-  helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_);
+FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
+                               const FlowBoundaries& boundaries)
+    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout) {
+  boundaries_.validate();
+  helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
   CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, "ibm_velocity_"));
   CLUMPFLOW_PETSC(KSPSetOperators(velocity_ksp_, helmholtz_, helmholtz_));
@@ -34,17 +38,68 @@ FractionalStep::~FractionalStep() {
 // (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2
 void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(predict_stage_));
-  convective_term(layout_, velocity_, convection_);
+  convective_term(layout_, velocity_, convection_, boundaries_);
   if (first_step_) CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
   CLUMPFLOW_PETSC(MatMult(helmholtz_, velocity_, rhs_));
   CLUMPFLOW_PETSC(VecAXPBY(rhs_, 2.0, -1.0, velocity_));                   // 2 u - A u
   CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
   projection_.operators().gradient(pressure_, pressure_gradient_);
   CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
+  set_boundary_rows(rhs_);
   CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
+  balance_outflow(velocity_);
   CLUMPFLOW_PETSC(KSPGetIterationNumber(velocity_ksp_, &stats.velocity_iterations));
   CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
   CLUMPFLOW_PETSC(PetscLogStagePop());
+}
+
+void FractionalStep::set_boundary_rows(Vec rhs) const {
+  const StagArrayRead old(layout_.face_dm(), velocity_);
+  const StagArrayWrite out(layout_.face_dm(), rhs);
+  const auto u = old.get();
+  const auto r = out.get();
+  for (int d = 0; d < 3; ++d) {
+    const PetscInt slot = layout_.face_slot(d);
+    for_each_owned_face(layout_, d, [&](const Index3& f) {
+      if (!is_boundary_face(layout_, d, f)) return;
+      const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
+      double value = 0.0;  // free-slip wall: no normal velocity
+      if (boundaries_.at(d, side) == FlowBoundary::uniform_inflow) value = boundaries_.inflow_speed;
+      if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) {
+        // du/dt + U du/dx = 0, first-order upwind from the last interior face
+        const double outflow = u[f[2]][f[1]][f[0]][slot];
+        const double inside = u[f[2]][f[1]][f[0] - 1][slot];
+        value = outflow - boundaries_.inflow_speed * dt_ * (outflow - inside) / layout_.cell_width(0, f[0] - 1);
+      }
+      r[f[2]][f[1]][f[0]][slot] = value;
+    });
+  }
+}
+
+void FractionalStep::balance_outflow(Vec velocity) const {
+  if (boundaries_.at(0, 1) != FlowBoundary::convective_outflow) return;
+  const PetscInt slot = layout_.face_slot(0);
+  std::array<double, 3> sums{};  // inflow flux, outflow flux, outflow area
+  {
+    const StagArrayRead array(layout_.face_dm(), velocity);
+    for_each_owned_face(layout_, 0, [&](const Index3& f) {
+      if (!is_boundary_face(layout_, 0, f)) return;
+      const double area = layout_.face_area(0, f);
+      const double flux = array.get()[f[2]][f[1]][f[0]][slot] * area;
+      if (f[0] == 0) {
+        sums[0] += flux;
+      } else {
+        sums[1] += flux;
+        sums[2] += area;
+      }
+    });
+  }
+  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3, MPI_DOUBLE, MPI_SUM, PetscObjectComm(reinterpret_cast<PetscObject>(velocity))));
+  const double shift = (sums[0] - sums[1]) / sums[2];  // the same correction on every outflow face
+  const StagArrayWrite array(layout_.face_dm(), velocity);
+  for_each_owned_face(layout_, 0, [&](const Index3& f) {
+    if (f[0] == layout_.cells(0)) array.get()[f[2]][f[1]][f[0]][slot] += shift;
+  });
 }
 
 void FractionalStep::project_and_correct(StepStats& stats) {

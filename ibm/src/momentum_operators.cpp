@@ -27,7 +27,7 @@ double upper_weight(const StretchedAxis& axis, PetscInt upper, double x) {
 
 }  // namespace
 
-Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha) {
+Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries) {
   Mat matrix = nullptr;
   CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_dm(), &matrix));
   for (int d = 0; d < 3; ++d) {
@@ -54,7 +54,12 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha) {
           }
           const std::array<bool, 2> wall = {a != d && m == 0, a != d && m + 1 == layout.cells(a)};
           for (const auto& [distance, step] : {std::pair{low, PetscInt{-1}}, std::pair{high, PetscInt{1}}}) {
-            if (wall[step < 0 ? 0 : 1]) continue;  // the mirror ghost equals u: no contribution
+            const int side = step < 0 ? 0 : 1;
+            if (wall[static_cast<std::size_t>(side)]) {
+              // mirror ghost (= u): no contribution; antisymmetric ghost (= -u, zero on the boundary): 2u difference
+              if (!boundaries.tangential_mirrored(a, side)) values[0] += 2.0 * alpha / (distance * width);
+              continue;
+            }
             const double coefficient = alpha / (distance * width);  // alpha * d/dx (d/dx) in flux form
             values[0] += coefficient;
             columns.push_back(face_stencil(d, shifted(f, a, step)));
@@ -71,7 +76,7 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha) {
   return matrix;
 }
 
-void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result) {
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries) {
   const StagArrayRead u_array(layout.face_dm(), velocity);
   const StagArrayWrite n_array(layout.face_dm(), result);
   const auto u = u_array.get();
@@ -94,12 +99,17 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result) {
           const PetscInt m = f[static_cast<std::size_t>(a)];
           // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
           auto flux = [&](PetscInt side) {
-            if (side == 0 || side == layout.cells(a)) return 0.0;  // wall: u_a = 0
-            const Index3 at_side = shifted(f, a, side - m);            // a-index = side, same d-index
+            const Index3 at_side = shifted(f, a, side - m);  // a-index = side, same d-index
             const double w = upper_weight(axis_d, fd, x_d);
             const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
-            const double wa = upper_weight(axis_a, side, axis_a.faces[static_cast<std::size_t>(side)]);
-            const double carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
+            double carried = 0.0;
+            if (side == 0 || side == layout.cells(a)) {
+              // on the boundary: zero-gradient tangential velocity (walls, outflow) or zero (inflow)
+              carried = boundaries.tangential_mirrored(a, side == 0 ? 0 : 1) ? value(d, f) : 0.0;
+            } else {
+              const double wa = upper_weight(axis_a, side, axis_a.faces[static_cast<std::size_t>(side)]);
+              carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
+            }
             return transport * carried;
           };
           total += (flux(m + 1) - flux(m)) / axis_a.width(static_cast<std::size_t>(m));

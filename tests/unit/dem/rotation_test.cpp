@@ -142,8 +142,8 @@ double euler_half_period(const Eigen::Vector3d& inertia, double energy, double m
 // body component L2 reverses sign periodically, while rotation about the minor or major axis with the same
 // perturbation stays put. The measured time between flips must equal the elliptic-function half period.
 // Tolerance: the energy error bound of the previous test, ε = (ω h)² I3/I1, moves the trajectory to a
-// neighbouring one whose period differs by |T(E(1 + ε)) − T(E)|; we allow twice that plus the O(h²) phase
-// error per period (ω T (ω h)²) and the crossing interpolation error (< h, negligible).
+// neighbouring one whose period differs by |T(E(1 + ε)) − T(E)|; we allow twice that plus the O(h²) relative
+// period error of a second-order scheme (T (ω h)²); the crossing interpolation error (≪ h) is negligible.
 TEST(FreeRotation, IntermediateAxisFlipsWithEulerPeriod) {
   const double spin = 2.0, perturbation = 0.05 * spin;
   const double h = 1e-3 / spin;
@@ -173,8 +173,8 @@ TEST(FreeRotation, IntermediateAxisFlipsWithEulerPeriod) {
   const double measured = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
   const double epsilon = (spin * h) * (spin * h) * body.inertia[2] / body.inertia[0];
   const double tolerance = 2.0 * std::abs(euler_half_period(body.inertia, energy * (1 + epsilon), m2) - half_period) +
-                           spin * half_period * (spin * h) * (spin * h) * half_period / half_period;
-  std::printf("[ measured ] intermediate axis: L2/|L| reaches %.4f; half period %.6f s (Euler %.6f s, tolerance %.2e s)\n",
+                           half_period * (spin * h) * (spin * h);
+  std::printf("[ measured ] intermediate axis: L2/|L| reaches %.4f; half period %.8f s (Euler %.8f s, tolerance %.2e s)\n",
               lowest, measured, half_period, tolerance);
   EXPECT_LT(lowest, -0.95);  // a full flip: the axis turns over
   EXPECT_NEAR(measured, half_period, tolerance);

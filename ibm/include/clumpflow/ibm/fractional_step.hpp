@@ -5,10 +5,14 @@
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
+/// Boundary faces take their new values before the solve (inflow U, walls 0, outflow by the first-order
+/// upwind convective update u_b -= U dt (u_b - u_b-1)/dx); the outflow is then shifted uniformly so the
+/// box's net flux is zero, which the all-Neumann projection needs.
 /// The viscous system is solved by a KSP with prefix "ibm_velocity_" (GMRES + block Jacobi/ILU by default,
 /// relative tolerance 1e-10), the pressure by "ibm_pressure_" (projection.hpp). One PETSc log stage per stage.
 #include <petscksp.h>
 
+#include "clumpflow/ibm/flow_boundaries.hpp"
 #include "clumpflow/ibm/projection.hpp"
 
 namespace clumpflow::ibm {
@@ -20,7 +24,7 @@ struct StepStats {
 
 class FractionalStep {
  public:
-  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step);
+  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step, const FlowBoundaries& boundaries = {});
   ~FractionalStep();
   FractionalStep(const FractionalStep&) = delete;
   FractionalStep& operator=(const FractionalStep&) = delete;
@@ -34,9 +38,12 @@ class FractionalStep {
 
  private:
   void predict(StepStats& stats);
+  void set_boundary_rows(Vec rhs) const;
+  void balance_outflow(Vec velocity) const;
   void project_and_correct(StepStats& stats);
 
   const StaggeredLayout& layout_;
+  FlowBoundaries boundaries_;
   double viscosity_;
   double dt_;
   double time_ = 0.0;

@@ -7,18 +7,20 @@
 ///   convective N(u) = div(u u) in divergence form, central, velocities interpolated linearly to the
 ///             control-volume faces (zero flux through walls, where the normal velocity is 0).
 /// Boundary faces (normal velocity on the domain boundary) are prescribed: L and N are not applied there.
-/// Walls are free-slip on all six sides for now (docs/ibm.md).
+/// Tangential velocities: zero gradient (mirror ghost) at walls and the outflow, zero (antisymmetric ghost)
+/// at the inflow (flow_boundaries.hpp).
 #include <petscdmstag.h>
 #include <petscmat.h>
 
+#include "clumpflow/ibm/flow_boundaries.hpp"
 #include "clumpflow/ibm/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
 /// Assembles A = I - alpha L on the face DM (identity rows at boundary faces).
-[[nodiscard]] Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha);
+[[nodiscard]] Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries = {});
 
-/// faces_out = N(faces_in) at interior faces, 0 at boundary faces.
-void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result);
+/// result = N(velocity) at interior faces, 0 at boundary faces.
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries = {});
 
 }  // namespace clumpflow::ibm
