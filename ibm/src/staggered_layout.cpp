@@ -7,10 +7,10 @@ namespace clumpflow::ibm {
 DMStagStencilLocation low_face_location(int d) { return d == 0 ? DMSTAG_LEFT : d == 1 ? DMSTAG_DOWN : DMSTAG_BACK; }
 
 StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes) : axes_(axes) {
-  // faces carry one dof (dof2 = 1); a box stencil of width 1 gives each rank the neighbouring faces the
-  // convective term needs (edge interpolation reaches diagonal neighbours)
+  // faces carry one dof (dof2 = 1); a box stencil gives each rank the diagonal neighbours the convective term
+  // needs, and width 2 the support of the immersed boundary's 3-point delta kernel
   CLUMPFLOW_PETSC(DMStagCreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, cells(0), cells(1), cells(2), PETSC_DECIDE,
-                                 PETSC_DECIDE, PETSC_DECIDE, 0, 0, 1, 0, DMSTAG_STENCIL_BOX, 1, nullptr, nullptr, nullptr, &face_dm_));
+                                 PETSC_DECIDE, PETSC_DECIDE, 0, 0, 1, 0, DMSTAG_STENCIL_BOX, 2, nullptr, nullptr, nullptr, &face_dm_));
   CLUMPFLOW_PETSC(DMSetUp(face_dm_));
   CLUMPFLOW_PETSC(DMStagCreateCompatibleDMStag(face_dm_, 0, 0, 0, 1, &cell_dm_));
   CLUMPFLOW_PETSC(DMSetUp(cell_dm_));

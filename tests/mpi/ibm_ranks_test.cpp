@@ -7,6 +7,7 @@
 
 #include "../unit/ibm/poisson_test_problems.hpp"
 #include "clumpflow/ibm/projection.hpp"
+#include "../unit/ibm/marker_test_support.hpp"
 
 using namespace clumpflow;
 
@@ -61,4 +62,16 @@ TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
   EXPECT_LT(after, 1e-10 * before);
   PetscRandomDestroy(&random);
   for (Vec* v : {&u, &phi, &div}) VecDestroy(v);
+}
+
+// Markers near the rank boundary spread into ghost faces: the totals must not depend on the decomposition.
+TEST(IbmRanks, MarkerSpreadingConservesForceAcrossRanks) {
+  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, test::body_box());
+  const ibm::MarkerTransfer transfer(layout, test::sphere_markers(layout));
+  std::size_t local = transfer.local_markers().size(), total_markers = 0;
+  MPI_Allreduce(&local, &total_markers, 1, MPI_UNSIGNED_LONG, MPI_SUM, PETSC_COMM_WORLD);
+  EXPECT_EQ(total_markers, test::sphere_markers(layout).size());  // every marker handled exactly once
+  const auto [total, adjoint] = test::spread_checks(layout, transfer, PETSC_COMM_WORLD);
+  EXPECT_NEAR(total.grid, total.markers, 1e-12 * std::abs(total.markers));
+  EXPECT_NEAR(adjoint.grid, adjoint.markers, 1e-12 * std::abs(adjoint.markers));
 }

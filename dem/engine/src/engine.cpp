@@ -131,7 +131,7 @@ const NeighbourList& Engine::neighbour_list() const {
 // The time step (engine.hpp file comment; docs/dem.md sec. 4).
 
 void Engine::step() {
-  if (!prepared_) prepare();
+  prepare();
   const double h = settings_.time_step;
   kick(0.5 * h);
   drift(h);
@@ -219,6 +219,7 @@ void Engine::check_finite() const {
 // Set-up after particles or walls changed.
 
 void Engine::prepare() {
+  if (prepared_) return;
   rebuild_sphere_arrays();
   update_spheres();
   build_neighbours();

@@ -15,7 +15,7 @@ using namespace clumpflow::dem::test;
 namespace {
 
 struct RollingRun {
-  std::vector<double> times, velocities;
+  std::vector<double> times, velocities, positions;
   double final_speed = 0.0;
   double final_spin = 0.0;
   double radius = 5e-3;
@@ -45,6 +45,7 @@ RollingRun roll(RollingModel model, double rolling_friction, double v0, double d
     engine.run(50);
     run.times.push_back(engine.time() - start);
     run.velocities.push_back(engine.particles().velocity[0].x());
+    run.positions.push_back(engine.particles().position[0].x());
   }
   run.final_speed = engine.particles().velocity[0].norm();
   run.final_spin = engine.particles().angular_velocity[0].norm();
@@ -65,6 +66,31 @@ double slope(const RollingRun& run, double t0, double t1) {
   return (n * stv - st * sv) / (n * stt - st * st);
 }
 
+/// Largest |x(t) − x(t0)| over samples with t >= t0.
+double creep_after(const RollingRun& run, double t0) {
+  double x0 = 0.0, worst = 0.0;
+  bool started = false;
+  for (std::size_t k = 0; k < run.times.size(); ++k) {
+    if (run.times[k] < t0) continue;
+    if (!started) {
+      x0 = run.positions[k];
+      started = true;
+    }
+    worst = std::max(worst, std::abs(run.positions[k] - x0));
+  }
+  return worst;
+}
+
+/// Rocking amplitude of a stopped sphere held by a rolling spring saturating at M = μ_r R m g:
+/// angle M / k_r with k_r = k_t R², so the centre moves by R M / k_r = μ_r m g / k_t, k_t = 8 G* sqrt(R δ_s)
+/// at the static overlap δ_s = (m g / (4/3 E* sqrt R))^(2/3) (ball and floor: E = 10 MPa, ν = 0.3).
+double rocking_amplitude(double rolling_friction, double radius) {
+  const double mass = 7800.0 * 4.0 / 3.0 * kPi * std::pow(radius, 3), weight = mass * 9.81;
+  const double e_star = 1e7 / (2 * (1 - 0.09)), g_star = 1e7 / (4 * 1.7 * 1.3);
+  const double static_overlap = std::pow(weight / (4.0 / 3.0 * e_star * std::sqrt(radius)), 2.0 / 3.0);
+  return rolling_friction * weight / (8.0 * g_star * std::sqrt(radius * static_overlap));
+}
+
 }  // namespace
 
 // Rolling without slip on a plane with a resisting couple M = μ_r R F_n, F_n = m g:
@@ -78,26 +104,29 @@ TEST(Rolling, ConstantDirectionalTorqueDeceleratesAtFiveSeventhsMuRG) {
   const RollingRun run = roll(RollingModel::constant_directional_torque, mu_r, v0, 0.4);
   const double stop = v0 / -expected;
   const double measured = slope(run, 0.1 * stop, 0.8 * stop);
-  std::printf("[ measured ] CDT: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s\n", measured,
-              expected, run.final_speed);
+  std::printf("[ measured ] CDT: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, "
+              "creep %.2e m\n", measured, expected, run.final_speed, creep_after(run, stop + 0.02));
   EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
   // After the stop the CDT torque flips with ω each step (the known chatter of the model, Ai et al. sec. 2.1):
-  // the speed stays of the order of the velocity change over a step, |a| h (3.5e-5 m/s × a few).
+  // the speed stays of the order of the velocity change over a step, |a| h (3.5e-5 m/s × a few), and the
+  // centre creeps by ~|a| h² per flip, far below the EPSD2 rocking amplitude used as a loose bound.
   EXPECT_LT(run.final_speed, 20 * std::abs(expected) * 2e-5);
+  EXPECT_LT(creep_after(run, stop + 0.02), 2 * rocking_amplitude(mu_r, run.radius));
 }
 
 // The elastic–plastic spring (EPSD2) gives the same deceleration once the spring torque is saturated
-// at μ_r R |F_n| (same tolerance), and after the stop it holds the sphere instead of chattering.
+// at μ_r R |F_n| (same tolerance); after the stop the spring holds the sphere: it rocks (EPSD2 has no
+// dashpot) but its centre stays within twice the rocking amplitude μ_r m g / k_t of where it stopped.
 TEST(Rolling, ElasticPlasticSpringDeceleratesThenHolds) {
   const double mu_r = 0.05, v0 = 0.1, g = 9.81;
   const double expected = -5.0 / 7.0 * mu_r * g;
   const RollingRun run = roll(RollingModel::elastic_plastic_spring, mu_r, v0, 0.4);
   const double stop = v0 / -expected;
   const double measured = slope(run, 0.1 * stop, 0.8 * stop);
-  std::printf("[ measured ] EPSD2: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s\n",
-              measured, expected, run.final_speed);
+  std::printf("[ measured ] EPSD2: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, "
+              "creep %.2e m\n", measured, expected, run.final_speed, creep_after(run, stop + 0.02));
   EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
-  EXPECT_LT(run.final_speed, 20 * std::abs(expected) * 2e-5);
+  EXPECT_LT(creep_after(run, stop + 0.02), 2 * rocking_amplitude(mu_r, run.radius));
 }
 
 // Without rolling resistance a rolling sphere keeps rolling (no slip, so no friction work; the only losses

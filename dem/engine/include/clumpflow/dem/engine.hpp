@@ -79,11 +79,16 @@ class Engine {
   /// Removes a particle and returns its state (migration hook). Throws std::out_of_range for an unknown id.
   ParticleState extract_particle(ParticleId id);
 
+  /// Brings the sphere arrays, the neighbour list and the forces of the current state up to date after
+  /// particles or walls were added or removed (springs are not advanced). step() calls it when needed;
+  /// call it to read spheres() or forces before the first step. Does nothing when already up to date.
+  void prepare();
   /// One time step (see the file comment).
   void step();
   void run(std::uint64_t steps);
 
   [[nodiscard]] const Particles& particles() const { return particles_; }
+  /// Sphere arrays: valid after prepare() or a step (not updated by add/extract until then).
   [[nodiscard]] const Spheres& spheres() const { return spheres_; }
   [[nodiscard]] const ClumpTemplate& clump_template(std::size_t index) const { return templates_.at(index); }
   [[nodiscard]] const std::vector<ClumpTemplate>& templates() const { return templates_; }
@@ -122,7 +127,6 @@ class Engine {
   void compute_forces(bool update_history);
   void check_finite() const;
 
-  void prepare();  // sphere arrays, neighbours and forces after particles were added or removed
   void rebuild_sphere_arrays();
   void build_neighbours();
   void add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history);
