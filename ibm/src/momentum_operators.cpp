@@ -29,7 +29,7 @@ double upper_weight(const StretchedAxis& axis, PetscInt upper, double x) {
 
 Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries) {
   Mat matrix = nullptr;
-  CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_dm(), &matrix));
+  CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_matrix_dm(), &matrix));
   for (int d = 0; d < 3; ++d) {
     for_each_owned_face(layout, d, [&](const Index3& f) {
       const DMStagStencil row = face_stencil(d, f);
@@ -67,7 +67,7 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBo
           }
         }
       }
-      CLUMPFLOW_PETSC(DMStagMatSetValuesStencil(layout.face_dm(), matrix, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(),
+      CLUMPFLOW_PETSC(DMStagMatSetValuesStencil(layout.face_matrix_dm(), matrix, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(),
                                                 values.data(), INSERT_VALUES));
     });
   }

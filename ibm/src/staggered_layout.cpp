@@ -12,7 +12,17 @@ StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 
   CLUMPFLOW_PETSC(DMStagCreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, cells(0), cells(1), cells(2), PETSC_DECIDE,
                                  PETSC_DECIDE, PETSC_DECIDE, 0, 0, 1, 0, DMSTAG_STENCIL_BOX, 2, nullptr, nullptr, nullptr, &face_dm_));
   CLUMPFLOW_PETSC(DMSetUp(face_dm_));
-  CLUMPFLOW_PETSC(DMStagCreateCompatibleDMStag(face_dm_, 0, 0, 0, 1, &cell_dm_));
+  // matrices and cell data need only the 7-point star: DMs of the same decomposition with that stencil, so
+  // DMCreateMatrix preallocates 7 (cells) or 7 (faces) entries per row, not the 125 of the data stencil
+  const PetscInt *lx = nullptr, *ly = nullptr, *lz = nullptr;
+  CLUMPFLOW_PETSC(DMStagGetOwnershipRanges(face_dm_, &lx, &ly, &lz));
+  PetscInt ranks[3] = {0, 0, 0};
+  CLUMPFLOW_PETSC(DMStagGetNumRanks(face_dm_, &ranks[0], &ranks[1], &ranks[2]));
+  CLUMPFLOW_PETSC(DMStagCreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, cells(0), cells(1), cells(2), ranks[0], ranks[1],
+                                 ranks[2], 0, 0, 1, 0, DMSTAG_STENCIL_STAR, 1, lx, ly, lz, &face_matrix_dm_));
+  CLUMPFLOW_PETSC(DMSetUp(face_matrix_dm_));
+  CLUMPFLOW_PETSC(DMStagCreate3d(comm, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, cells(0), cells(1), cells(2), ranks[0], ranks[1],
+                                 ranks[2], 0, 0, 0, 1, DMSTAG_STENCIL_STAR, 1, lx, ly, lz, &cell_dm_));
   CLUMPFLOW_PETSC(DMSetUp(cell_dm_));
   CLUMPFLOW_PETSC(DMStagGetCorners(face_dm_, &owned_.begin[0], &owned_.begin[1], &owned_.begin[2], &owned_.count[0], &owned_.count[1],
                                    &owned_.count[2], &owned_.extra[0], &owned_.extra[1], &owned_.extra[2]));
@@ -22,6 +32,7 @@ StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 
 
 StaggeredLayout::~StaggeredLayout() {
   DMDestroy(&cell_dm_);
+  DMDestroy(&face_matrix_dm_);
   DMDestroy(&face_dm_);
 }
 

@@ -26,6 +26,8 @@ class StaggeredLayout {
   StaggeredLayout& operator=(const StaggeredLayout&) = delete;
 
   [[nodiscard]] DM face_dm() const { return face_dm_; }
+  /// Same faces and decomposition with a 7-point stencil: use it for face matrices (its vectors match face_dm's).
+  [[nodiscard]] DM face_matrix_dm() const { return face_matrix_dm_; }
   [[nodiscard]] DM cell_dm() const { return cell_dm_; }
   [[nodiscard]] const std::array<StretchedAxis, 3>& axes() const { return axes_; }
   [[nodiscard]] const StretchedAxis& axis(int d) const { return axes_[static_cast<std::size_t>(d)]; }
@@ -46,6 +48,7 @@ class StaggeredLayout {
  private:
   std::array<StretchedAxis, 3> axes_;
   DM face_dm_ = nullptr;
+  DM face_matrix_dm_ = nullptr;
   DM cell_dm_ = nullptr;
   OwnedRange owned_;
   std::array<PetscInt, 3> face_slots_{};
