@@ -10,6 +10,7 @@ add_library(clumpflow_dem_engine
   src/rigid_body.cpp
   src/time_step.cpp
   src/engine.cpp
+  src/insertion.cpp
 )
 add_library(clumpflow::dem_engine ALIAS clumpflow_dem_engine)
 target_include_directories(clumpflow_dem_engine PUBLIC include)

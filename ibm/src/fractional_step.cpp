@@ -112,6 +112,7 @@ void FractionalStep::project_and_correct(StepStats& stats) {
 StepStats FractionalStep::step() {
   StepStats stats;
   predict(stats);
+  if (forcing_) stats.forcing = forcing_->apply(velocity_, dt_);
   project_and_correct(stats);
   first_step_ = false;
   time_ += dt_;

@@ -64,11 +64,11 @@ TEST(Walls, RadialImpactOnCylinderIsHertzian) {
 }
 
 // Rayleigh time of a 1 mm glass sphere (E = 48 GPa, ν = 0.2, ρ = 2800): G = E/(2(1 + ν)) = 20 GPa,
-// T_R = π R sqrt(ρ/G)/(0.1631 ν + 0.8766) = π 1e-3 sqrt(1.4e-7)/0.90922 = 1.29286e-6 s (by hand).
+// T_R = π R sqrt(ρ/G)/(0.1631 ν + 0.8766) = π 1e-3 × 3.741657e-4 / 0.90922 = 1.292840e-6 s (by hand; 7 digits).
 TEST(TimeStep, RayleighAndHertzTimesAndTheCheck) {
   MaterialTable materials;
   const std::size_t glass = materials.add(make_material("glass", 4.8e10, 0.2, 2800.0));
-  EXPECT_NEAR(rayleigh_time(materials[glass], 1e-3), 1.29286e-6, 1e-5 * 1.29286e-6);
+  EXPECT_NEAR(rayleigh_time(materials[glass], 1e-3), 1.292840e-6, 1e-6 * 1.292840e-6);
   const double e_star = 4.8e10 / (2 * 0.96), m = 2800.0 * 4.0 / 3.0 * kPi * 1e-9;
   EXPECT_NEAR(hertz_contact_time(e_star, 5e-4, m / 2, 1.0) / hertz_impact(e_star, 5e-4, m / 2, 1.0).duration, 1.0, 1e-12);
 

@@ -2,6 +2,7 @@
 /// @brief Incompressible Navier-Stokes time step on the MAC grid, per unit density:
 ///   predict  (I - dt nu/2 L) u* = u^n + dt [ -(3/2 N^n - 1/2 N^(n-1)) + nu/2 L u^n - G p^n ]
 ///            (Crank-Nicolson viscous, Adams-Bashforth 2 convection; Euler convection on the first step)
+///   force    multi-direct forcing of a fixed body on u*          (direct_forcing.hpp, if a body is set)
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
@@ -12,6 +13,7 @@
 /// relative tolerance 1e-10), the pressure by "ibm_pressure_" (projection.hpp). One PETSc log stage per stage.
 #include <petscksp.h>
 
+#include "clumpflow/ibm/direct_forcing.hpp"
 #include "clumpflow/ibm/flow_boundaries.hpp"
 #include "clumpflow/ibm/projection.hpp"
 
@@ -20,6 +22,7 @@ namespace clumpflow::ibm {
 struct StepStats {
   PetscInt velocity_iterations = 0;
   PetscInt pressure_iterations = 0;
+  ForcingResult forcing;  ///< body force and torque (zero without a body)
 };
 
 class FractionalStep {
@@ -32,6 +35,9 @@ class FractionalStep {
   /// Face velocity and cell pressure of the current time level (set them to start).
   [[nodiscard]] Vec velocity() const { return velocity_; }
   [[nodiscard]] Vec pressure() const { return pressure_; }
+
+  /// Adds a fixed body: multi-direct forcing on the predicted velocity before the projection.
+  void set_body(DirectForcing* forcing) { forcing_ = forcing; }
 
   StepStats step();
   [[nodiscard]] double time() const { return time_; }
@@ -48,6 +54,7 @@ class FractionalStep {
   double dt_;
   double time_ = 0.0;
   bool first_step_ = true;
+  DirectForcing* forcing_ = nullptr;
   Projection projection_;
   Mat helmholtz_ = nullptr;
   KSP velocity_ksp_ = nullptr;

@@ -1,0 +1,39 @@
+#pragma once
+/// @brief Insertion of clumps at random, non-overlapping positions in a box region by random sequential
+/// addition (rejection sampling, as LIGGGHTS fix insert/pack does with its overlap check).
+/// Each clump is placed with uniformly random orientation (Shoemake, Graphics Gems III, 1992: a normalised
+/// 4-D Gaussian is uniform on the unit quaternions) so that it lies inside the region, overlaps no sphere
+/// already in the engine or placed before, and no wall. Deterministic for a given seed.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "clumpflow/dem/engine.hpp"
+
+namespace clumpflow::dem {
+
+struct InsertionRequest {
+  std::size_t template_index = 0;
+  std::size_t count = 0;                                  ///< clumps wanted
+  Eigen::Vector3d region_low = Eigen::Vector3d::Zero();   ///< m, box corners; whole clumps stay inside
+  Eigen::Vector3d region_high = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();     ///< m/s, given to every inserted clump
+  bool random_orientation = true;  ///< false: principal frame = world frame
+  double minimum_gap = 0.0;        ///< m, extra clearance required between spheres
+  std::uint64_t seed = 1;
+  std::size_t attempts_per_clump = 1000;  ///< rejection-sampling budget per clump
+};
+
+struct InsertionResult {
+  std::vector<ParticleId> ids;  ///< of the clumps placed, in insertion order
+  std::size_t attempts = 0;     ///< trial positions drawn
+  [[nodiscard]] bool complete(const InsertionRequest& request) const { return ids.size() == request.count; }
+};
+
+/// Places up to request.count clumps; stops early when a clump finds no place within its budget (the region
+/// is full), so the caller decides whether fewer is acceptable. Throws InputError for an unknown template,
+/// a region whose corners are not ordered, or one too small to hold the clump.
+InsertionResult insert_random(Engine& engine, const InsertionRequest& request);
+
+}  // namespace clumpflow::dem

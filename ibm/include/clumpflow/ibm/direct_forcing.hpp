@@ -1,0 +1,41 @@
+#pragma once
+/// @brief Multi-direct forcing of a fixed body (Luo et al. 2007; Breugem, J. Comput. Phys. 231, 2012):
+/// on the predicted velocity u*, repeat N times
+///   F_l = (U_body - I(u*)_l) / dt  at the markers,  u* += dt S(F)   (I, S: marker_transfer.hpp),
+/// so the velocity at the markers approaches the body's (zero) after the interactions of neighbouring
+/// markers' kernels are iterated out. The force the fluid exerts on the body is minus the sum of the
+/// marker forces, F_body = -sum_l F_l dV_l (per unit density; the fluid inside a fixed body does not
+/// accelerate, so no internal-momentum term is needed).
+#include <Eigen/Core>
+
+#include <vector>
+
+#include "clumpflow/ibm/marker_transfer.hpp"
+
+namespace clumpflow::ibm {
+
+struct ForcingResult {
+  Eigen::Vector3d body_force = Eigen::Vector3d::Zero();   ///< on the body, per unit fluid density (m^4/s^2)
+  Eigen::Vector3d body_torque = Eigen::Vector3d::Zero();  ///< about `torque_origin`, per unit density
+  double max_marker_slip = 0.0;                           ///< max |I(u)| at the markers after the last iteration
+};
+
+class DirectForcing {
+ public:
+  DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
+                const Eigen::Vector3d& torque_origin);
+
+  /// Forces `velocity` towards zero at the markers (dt: the time step); sums are over all ranks.
+  ForcingResult apply(Vec velocity, double dt);
+
+  [[nodiscard]] const MarkerTransfer& transfer() const { return transfer_; }
+
+ private:
+  const StaggeredLayout& layout_;
+  MarkerTransfer transfer_;
+  int iterations_;
+  Eigen::Vector3d torque_origin_;
+  std::vector<Eigen::Vector3d> velocities_, forces_;
+};
+
+}  // namespace clumpflow::ibm

@@ -1,0 +1,42 @@
+#include "clumpflow/ibm/direct_forcing.hpp"
+
+#include <Eigen/Geometry>
+
+#include "clumpflow/ibm/petsc_check.hpp"
+
+namespace clumpflow::ibm {
+
+DirectForcing::DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
+                             const Eigen::Vector3d& torque_origin)
+    : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin) {}
+
+ForcingResult DirectForcing::apply(Vec velocity, double dt) {
+  const auto& markers = transfer_.local_markers();
+  const double h = transfer_.spacing();
+  ForcingResult result;
+  for (int iteration = 0; iteration < iterations_; ++iteration) {
+    transfer_.interpolate(velocity, velocities_);
+    forces_.resize(markers.size());
+    for (std::size_t l = 0; l < markers.size(); ++l) {
+      forces_[l] = -velocities_[l] / dt;  // (U_body - U) / dt with U_body = 0
+      const Eigen::Vector3d impulse = forces_[l] * markers[l].area * h;  // F_l dV_l
+      result.body_force -= impulse;
+      result.body_torque -= (markers[l].position - torque_origin_).cross(impulse);
+    }
+    // u += dt S(F): spread dt F as the increment
+    for (auto& f : forces_) f *= dt;
+    transfer_.spread(forces_, velocity);
+  }
+  transfer_.interpolate(velocity, velocities_);
+  for (const auto& v : velocities_) result.max_marker_slip = std::max(result.max_marker_slip, v.norm());
+  MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(velocity));
+  double sums[6] = {result.body_force.x(), result.body_force.y(), result.body_force.z(),
+                    result.body_torque.x(), result.body_torque.y(), result.body_torque.z()};
+  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums, 6, MPI_DOUBLE, MPI_SUM, comm));
+  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, &result.max_marker_slip, 1, MPI_DOUBLE, MPI_MAX, comm));
+  result.body_force = Eigen::Vector3d(sums[0], sums[1], sums[2]);
+  result.body_torque = Eigen::Vector3d(sums[3], sums[4], sums[5]);
+  return result;
+}
+
+}  // namespace clumpflow::ibm
