@@ -17,6 +17,18 @@ function(clumpflow_add_gtest name label)
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# clumpflow_add_mpi_gtest(NAME TEST_NAME LABEL RANKS TIMEOUT SOURCES... LIBS...): a PETSc GoogleTest executable
+# registered as one ctest test run under mpiexec -n RANKS.
+function(clumpflow_add_mpi_gtest name test_name label ranks timeout)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  find_program(CLUMPFLOW_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+  add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/petsc_test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest PkgConfig::PETSc MPI::MPI_CXX clumpflow::options)
+  add_test(NAME ${test_name} COMMAND ${CLUMPFLOW_MPIEXEC} -n ${ranks} --oversubscribe $<TARGET_FILE:${name}>)
+  set_tests_properties(${test_name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endfunction()
+
 add_subdirectory(unit)
 if(NOT CLUMPFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(integration)

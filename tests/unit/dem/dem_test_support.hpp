@@ -25,7 +25,7 @@ inline Material make_material(const char* name, double youngs_modulus, double po
   return m;
 }
 
-/// Closed-form Hertz impact (Johnson, Contact Mechanics 1985, sec. 11.4), written out here
+/// Closed-form Hertz impact (Johnson, Contact Mechanics 1985, ch. 11), written out here
 /// independently of the library's time_step.hpp.
 struct HertzImpact {
   double max_overlap = 0.0;

@@ -60,7 +60,8 @@ PlaneImpact run_plane_impact(const PlaneImpactSetup& setup) {
 }
 
 Material aluminium_alloy(double restitution = 1.0) {
-  // Chung & Ooi (2011) Table 2, "Al. alloy": E = 70 GPa, ν = 0.33, ρ = 2699 kg/m³ (test 2: R = 0.1 m, v = 0.2 m/s)
+  // Aluminium alloy of Chung & Ooi (2011) test 2: E = 70 GPa, ν = 0.33, ρ = 2699 kg/m³, R = 0.1 m, v = 0.2 m/s
+  // (values as we recall them; the assertions depend only on the closed forms)
   return make_material("Al alloy", 7.0e10, 0.33, 2699.0, restitution);
 }
 

@@ -53,7 +53,7 @@ Rebound oblique_impact(double speed, double angle_degrees, double friction, doub
 }  // namespace
 
 // Gross sliding: if the contact point slips forward throughout, the friction impulse is μ times the normal
-// impulse J_n = m(1 + e) v_n, so (impulse–momentum; Chung & Ooi sec. 3.4, Maw, Barber & Fawcett, Wear 38,
+// impulse J_n = m(1 + e) v_n, so (impulse–momentum; Chung & Ooi 2011; Maw, Barber & Fawcett, Wear 38,
 // 1976, 101):
 //   v_t' = v_t − μ (1 + e) v_n,   ω' = μ (1 + e) m v_n R / I = (5/2) μ (1 + e) v_n / R  (I = 2/5 m R²).
 // The slip velocity v_t − ωR then falls to v_t − (7/2) μ (1 + e) v_n, which stays positive (the premise

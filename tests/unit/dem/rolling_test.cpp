@@ -1,5 +1,5 @@
 // Rolling resistance in the engine: a sphere rolling on a plane under gravity decelerates at the rate the
-// rolling torque implies (Ai, Chen, Rotter & Ooi, Powder Technol. 206, 2011, 269, sec. 4.1).
+// rolling torque implies (Ai, Chen, Rotter & Ooi, Powder Technol. 206, 2011, 269).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -107,7 +107,7 @@ TEST(Rolling, ConstantDirectionalTorqueDeceleratesAtFiveSeventhsMuRG) {
   std::printf("[ measured ] CDT: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, "
               "creep %.2e m\n", measured, expected, run.final_speed, creep_after(run, stop + 0.02));
   EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
-  // After the stop the CDT torque flips with ω each step (the known chatter of the model, Ai et al. sec. 2.1):
+  // After the stop the CDT torque flips with ω each step (the known chatter of the model, Ai et al. 2011):
   // the speed stays of the order of the velocity change over a step, |a| h (3.5e-5 m/s × a few), and the
   // centre creeps by ~|a| h² per flip, far below the EPSD2 rocking amplitude used as a loose bound.
   EXPECT_LT(run.final_speed, 20 * std::abs(expected) * 2e-5);

@@ -127,7 +127,7 @@ namespace {
 
 /// Half period of the body-frame angular momentum component L2 (time between its zero crossings) for
 /// M² > 2 E I2, from the Euler equations' solution in Jacobi functions (Landau & Lifshitz, Mechanics,
-/// sec. 37, eqs. 37.10–37.12): L2 ∝ sn τ, τ = t sqrt((I3 − I2)(M² − 2 E I1)/(I1 I2 I3)),
+/// sec. 37): L2 ∝ sn τ, τ = t sqrt((I3 − I2)(M² − 2 E I1)/(I1 I2 I3)),
 /// k² = (I2 − I1)(2 E I3 − M²)/((I3 − I2)(M² − 2 E I1)); sn has zeros 2K(k) apart.
 double euler_half_period(const Eigen::Vector3d& inertia, double energy, double momentum_squared) {
   const double i1 = inertia[0], i2 = inertia[1], i3 = inertia[2];

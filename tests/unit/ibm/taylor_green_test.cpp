@@ -81,19 +81,26 @@ std::array<ibm::StretchedAxis, 3> vortex_box(int n, double ratio) {
   return {xy, xy, z};
 }
 
+/// Errors at t = 1 for n = first, 2 first, 4 first cells across, dt = h / 2; the stretching ratio (if > 1)
+/// goes to its square root with each halving of h.
+std::vector<double> refinement_errors(int first, double ratio, double* divergence = nullptr) {
+  const double nu = 0.1, end_time = 1.0;
+  std::vector<double> errors;
+  for (const int n : {first, 2 * first, 4 * first}) {
+    const int steps = static_cast<int>(std::lround(end_time / (0.5 * kPi / n)));
+    errors.push_back(taylor_green_error(vortex_box(n, ratio), nu, end_time / steps, steps, divergence));
+    ratio = std::sqrt(ratio);
+  }
+  return errors;
+}
+
 }  // namespace
 
 // h halves and dt = h / 2 halves with it: a second-order scheme cuts the error by 4 (>= 3.3 allows
 // the pre-asymptotic range of 16 -> 32 -> 64 cells).
 TEST(TaylorGreen, SecondOrderInSpaceAndTimeOnUniformGrid) {
-  const double nu = 0.1, end_time = 1.0;
-  std::vector<double> errors;
   double divergence = 0.0;
-  for (const int n : {16, 32, 64}) {
-    const double dt = 0.5 * kPi / n;
-    const int steps = static_cast<int>(std::lround(end_time / dt));
-    errors.push_back(taylor_green_error(vortex_box(n, 1.0), nu, end_time / steps, steps, &divergence));
-  }
+  const auto errors = refinement_errors(16, 1.0, &divergence);
   std::printf("Taylor-Green max velocity error at t = 1: %.3e %.3e %.3e (ratios %.2f %.2f); max |div u| %.1e\n", errors[0], errors[1],
               errors[2], errors[0] / errors[1], errors[1] / errors[2], divergence);
   EXPECT_GT(errors[0] / errors[1], 3.3);
@@ -106,15 +113,7 @@ TEST(TaylorGreen, SecondOrderInSpaceAndTimeOnUniformGrid) {
 // truncation terms fall by 4: second order again (>= 3.0 allows the pre-asymptotic range). The sequence
 // starts at 32 cells across: at 16 the stretched parts hold only four cells each.
 TEST(TaylorGreen, SecondOrderUnderRefinementOfAStretchedGrid) {
-  const double nu = 0.1, end_time = 1.0;
-  std::vector<double> errors;
-  double ratio = 1.1;
-  for (const int n : {32, 64, 128}) {
-    const double dt = 0.5 * kPi / n;
-    const int steps = static_cast<int>(std::lround(end_time / dt));
-    errors.push_back(taylor_green_error(vortex_box(n, ratio), nu, end_time / steps, steps));
-    ratio = std::sqrt(ratio);
-  }
+  const auto errors = refinement_errors(32, 1.1);
   std::printf("Taylor-Green, stretched: %.3e %.3e %.3e (ratios %.2f %.2f)\n", errors[0], errors[1], errors[2], errors[0] / errors[1],
               errors[1] / errors[2]);
   EXPECT_GT(errors[0] / errors[1], 3.0);
