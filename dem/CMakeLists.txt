@@ -1,2 +1,3 @@
-# dem/ holds two targets: the geometry of spheres and clumps, and (later) the DEM engine.
+# dem/ holds two targets: the geometry of spheres and clumps, and the DEM engine.
 add_subdirectory(geometry)
+add_subdirectory(engine)

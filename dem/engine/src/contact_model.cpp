@@ -9,7 +9,7 @@ namespace {
 constexpr double kSqrtFiveSixths = 0.91287092917527685576;
 
 /// Rotates a vector stored in the previous tangent plane into the current one, keeping its length
-/// (Luding, Granular Matter 10, 2008, 235, sec. 2.2.2: projection followed by rescaling).
+/// (Luding, Granular Matter 10, 2008, 235: projection followed by rescaling).
 Eigen::Vector3d rotate_into_tangent_plane(const Eigen::Vector3d& stored, const Eigen::Vector3d& normal) {
   const double length = stored.norm();
   if (length == 0.0) return stored;
@@ -21,7 +21,7 @@ Eigen::Vector3d rotate_into_tangent_plane(const Eigen::Vector3d& stored, const E
 
 }  // namespace
 
-// Hertz (1882); Johnson (1985) eq. 4.23: F = 4/3 E* sqrt(R*) δ^(3/2).
+// Hertz (1882); Johnson, Contact Mechanics (1985) ch. 4: F = 4/3 E* sqrt(R*) δ^(3/2).
 double hertz_elastic_force(double effective_youngs_modulus, double effective_radius, double overlap) {
   return 4.0 / 3.0 * effective_youngs_modulus * std::sqrt(effective_radius * overlap) * overlap;
 }
@@ -34,7 +34,7 @@ ContactForces hertz_mindlin(const ContactKinematics& contact, const PairCoeffici
   const double delta = contact.overlap;
   const double sqrt_radius_overlap = std::sqrt(contact.effective_radius * delta);
 
-  // LIGGGHTS normal_model_hertz.h (Tsuji et al. 1992; Di Renzo & Di Maio 2004, eqs. 8–19).
+  // LIGGGHTS normal_model_hertz.h (Tsuji et al. 1992; Di Renzo & Di Maio 2004).
   const double normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus * sqrt_radius_overlap;  // k_n
   const double normal_s = 2.0 * pair.effective_youngs_modulus * sqrt_radius_overlap;                // S_n
   const double tangential_stiffness = 8.0 * pair.effective_shear_modulus * sqrt_radius_overlap;     // k_t = S_t

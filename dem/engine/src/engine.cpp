@@ -135,20 +135,21 @@ void Engine::step() {
   const double h = settings_.time_step;
   kick(0.5 * h);
   drift(h);
+  check_finite(step_count_ + 1);  // before a non-finite position reaches the neighbour search
   update_spheres();
   update_neighbours();
   compute_forces(true);
   kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite();
+  check_finite(step_count_);
 }
 
 void Engine::run(std::uint64_t steps) {
   for (std::uint64_t s = 0; s < steps; ++s) step();
 }
 
-// Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002 eq. 17
+// Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002,
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
 void Engine::kick(double half_step) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
@@ -198,7 +199,7 @@ void Engine::compute_forces(bool update_history) {
   wall_history_.end_pass();
 }
 
-void Engine::check_finite() const {
+void Engine::check_finite(std::uint64_t step) const {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
     if (!particles_.position[p].allFinite()) what = "position";
@@ -210,7 +211,7 @@ void Engine::check_finite() const {
     if (what != nullptr)
       throw NonFiniteStateError(fmt::format("DEM step {} (t = {} s): particle id {} has a non-finite {} "
                                             "(position {})",
-                                            step_count_, time_, particles_.id[p], what,
+                                            step, static_cast<double>(step) * settings_.time_step, particles_.id[p], what,
                                             vector_text(particles_.position[p])));
   }
 }

@@ -29,7 +29,7 @@ double damping_beta(double restitution) {
   return log_e / std::sqrt(log_e * log_e + std::numbers::pi * std::numbers::pi);
 }
 
-// Johnson (1985) eq. 4.22: 1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2 (a term vanishes for E = inf).
+// Johnson, Contact Mechanics (1985) ch. 4: 1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2 (a term vanishes for E = inf).
 double effective_youngs_modulus(const Material& a, const Material& b) {
   return 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
                 (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);

@@ -5,7 +5,7 @@
 namespace clumpflow::dem {
 namespace {
 
-/// NO_SQUISH sub-rotation R_k(t) (Miller et al. 2002, eqs. 19–21): the body turns about its axis k by
+/// NO_SQUISH sub-rotation R_k(t) (Miller et al. 2002): the body turns about its axis k by
 /// ω_k t with ω_k = L_k/I_k, L_k the body component; the space-frame angular momentum does not change.
 void rotate_about_body_axis(Eigen::Quaterniond& q, const Eigen::Vector3d& angular_momentum_world,
                             const Eigen::Vector3d& principal_inertia, int axis, double t) {
@@ -18,7 +18,7 @@ void rotate_about_body_axis(Eigen::Quaterniond& q, const Eigen::Vector3d& angula
 
 }  // namespace
 
-// Miller et al. (2002) eq. 22: R3(h/2) R2(h/2) R1(h) R2(h/2) R3(h/2).
+// Miller et al. (2002), symmetric composition: R3(h/2) R2(h/2) R1(h) R2(h/2) R3(h/2).
 void no_squish_free_rotation(Eigen::Quaterniond& orientation, const Eigen::Vector3d& angular_momentum_world,
                              const Eigen::Vector3d& principal_inertia, double time_step) {
   rotate_about_body_axis(orientation, angular_momentum_world, principal_inertia, 2, 0.5 * time_step);

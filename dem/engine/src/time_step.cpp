@@ -10,7 +10,7 @@
 namespace clumpflow::dem {
 namespace {
 
-/// 2 ∫₀¹ (1 − x^(5/2))^(−1/2) dx = 2 (2/5) B(2/5, 1/2): the Hertz duration in units of δ_max / v (Johnson 1985 eq. 11.24).
+/// 2 ∫₀¹ (1 − x^(5/2))^(−1/2) dx = 2 (2/5) B(2/5, 1/2): the Hertz duration in units of δ_max / v (Johnson 1985 ch. 11).
 double hertz_duration_constant() {
   static const double value = 0.8 * std::tgamma(0.4) * std::tgamma(0.5) / std::tgamma(0.9);
   return value;
@@ -18,14 +18,14 @@ double hertz_duration_constant() {
 
 }  // namespace
 
-// Li, Xu & Thornton (2005) eq. 1: T_R = π R sqrt(ρ/G)/(0.1631 ν + 0.8766), G = E/(2(1 + ν)).
+// Li, Xu & Thornton (2005): T_R = π R sqrt(ρ/G)/(0.1631 ν + 0.8766), G = E/(2(1 + ν)).
 double rayleigh_time(const Material& material, double radius) {
   const double shear_modulus = material.youngs_modulus / (2.0 * (1.0 + material.poisson_ratio));
   return std::numbers::pi * radius * std::sqrt(material.density / shear_modulus) /
          (0.1631 * material.poisson_ratio + 0.8766);
 }
 
-// Johnson (1985) eq. 11.23: δ_max = (15 m* v² / (16 E* sqrt(R*)))^(2/5).
+// Hertz impact, Johnson (1985) ch. 11: δ_max = (15 m* v² / (16 E* sqrt(R*)))^(2/5).
 double hertz_max_overlap(double effective_youngs_modulus, double effective_radius, double effective_mass,
                          double impact_velocity) {
   return std::pow(15.0 * effective_mass * impact_velocity * impact_velocity /
@@ -33,7 +33,7 @@ double hertz_max_overlap(double effective_youngs_modulus, double effective_radiu
                   0.4);
 }
 
-// Johnson (1985) eq. 11.24: t_c = 2.9432 δ_max / v.
+// Hertz impact, Johnson (1985) ch. 11: t_c = 2.9432 δ_max / v.
 double hertz_contact_time(double effective_youngs_modulus, double effective_radius, double effective_mass,
                           double impact_velocity) {
   return hertz_duration_constant() *

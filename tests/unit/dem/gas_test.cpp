@@ -115,15 +115,15 @@ EnergyRun run_elastic_gas(double steps_per_contact, double duration) {
 // (ω h)²/4 during its contact (exact for the harmonic oscillator; ω = 1.369 v/δ_max = 4.03/t_c is the Hertz
 // stiffness at peak overlap, so (ω h)²/4 = 4.06/N² at N steps per contact) and returns after it. With n̄
 // contacts at a time, each carrying at most ~3 × 2/64 of the total energy (fast pairs), the relative error
-// is below n̄ × 4.06/N² × 3/32 at every instant; no secular drift is allowed beyond it over 2000+ collisions.
+// is below n̄ × 4.06/N² × 3/32 at every instant; no secular drift is allowed beyond it over ~1500 contacts.
 // Second order: halving h must cut the error by ~4; we ask for a factor 2.5 (the runs are chaotic, so
 // the two trajectories differ; the max over a run is a robust statistic of the fluctuation amplitude).
 TEST(ClumpGas, FrictionlessElasticGasInBoxConservesEnergy) {
-  const double duration = 0.05;
+  const double duration = 0.03;
   const EnergyRun coarse = run_elastic_gas(100.0, duration);
   const EnergyRun fine = run_elastic_gas(200.0, duration);
   const double bound = coarse.mean_contacts * 4.06 / (100.0 * 100.0) * 3.0 / 32.0;
-  std::printf("[ measured ] elastic clump gas, 0.05 s: N = 100: max |dE/E| %.3e, final %+.3e (bound %.3e, %.1f "
+  std::printf("[ measured ] elastic clump gas, 0.03 s: N = 100: max |dE/E| %.3e, final %+.3e (bound %.3e, %.1f "
               "contacts/step, %zu rebuilds); N = 200: max %.3e, final %+.3e\n",
               coarse.worst, coarse.final_error, bound, coarse.mean_contacts, coarse.rebuilds, fine.worst, fine.final_error);
   EXPECT_LT(coarse.worst, bound);

@@ -61,7 +61,7 @@ struct ContactForces {
                                           const ContactSettings& settings, double dt, bool update_history,
                                           ContactHistory& history);
 
-/// The Hertz normal force k_n δ = 4/3 E* sqrt(R*) δ^(3/2), N (Hertz 1882; Johnson 1985 eq. 4.23).
+/// The Hertz normal force k_n δ = 4/3 E* sqrt(R*) δ^(3/2), N (Hertz 1882; Johnson, Contact Mechanics 1985, ch. 4).
 [[nodiscard]] double hertz_elastic_force(double effective_youngs_modulus, double effective_radius, double overlap);
 
 }  // namespace clumpflow::dem

@@ -3,7 +3,7 @@
 /// written as the algorithm (docs/dem.md sec. 4):
 ///
 ///   kick     v += (h/2) F/m,  L += (h/2) τ                          velocity Verlet (Swope et al., JCP 76, 1982, 637)
-///   drift    x += h v,  q <- NO_SQUISH free rotation over h         (Miller et al., JCP 116, 2002, 8649, eq. 22)
+///   drift    x += h v,  q <- NO_SQUISH free rotation over h         (Miller et al., JCP 116, 2002, 8649)
 ///   spheres  x_s = x + R(q) s_body                                  rigid clump, no contacts inside a clump
 ///   neighbours  rebuild the Verlet list if a sphere moved > skin/2
 ///   forces   gravity + Hertz–Mindlin sphere–sphere and sphere–wall   (contact_model.hpp)
@@ -101,6 +101,8 @@ class Engine {
   /// Index of a particle id, or nullopt.
   [[nodiscard]] std::optional<std::size_t> index_of(ParticleId id) const { return particles_.index_of(id); }
 
+  /// Overwrite a particle's velocity or angular velocity (world); std::out_of_range for an unknown id.
+  /// Not validated: a non-finite value is caught by the next step's NaN check.
   void set_velocity(ParticleId id, const Eigen::Vector3d& velocity);
   void set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_velocity_world);
 
@@ -125,7 +127,7 @@ class Engine {
   void update_spheres();
   void update_neighbours();
   void compute_forces(bool update_history);
-  void check_finite() const;
+  void check_finite(std::uint64_t step) const;
 
   void rebuild_sphere_arrays();
   void build_neighbours();

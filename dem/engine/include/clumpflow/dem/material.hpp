@@ -2,7 +2,7 @@
 /// @brief Materials of particles and walls, and the per-pair contact coefficients the Hertz–Mindlin
 /// model needs (docs/dem.md sec. 2). SI units throughout.
 ///
-/// Effective moduli (Johnson, Contact Mechanics, 1985, eqs. 4.22 and 7.9; as LIGGGHTS "Yeff", "Geff"):
+/// Effective moduli (Johnson, Contact Mechanics, 1985, chs. 4 and 7; Mindlin 1949; as LIGGGHTS "Yeff", "Geff"):
 ///   1/E* = (1 − ν1²)/E1 + (1 − ν2²)/E2,    1/G* = 2(2 − ν1)(1 + ν1)/E1 + 2(2 − ν2)(1 + ν2)/E2.
 /// A rigid wall is a material with E = +infinity (its terms vanish).
 #include <cstddef>

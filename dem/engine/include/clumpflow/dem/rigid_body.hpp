@@ -1,11 +1,11 @@
 #pragma once
 /// @brief Rotation of a rigid body with principal moments I = (I1, I2, I3): the free-rotation part of
-/// NO_SQUISH (Miller, Strange & Tildesley, J. Chem. Phys. 116, 2002, 8649, eqs. 18–22), the quaternion
+/// NO_SQUISH (Miller, Strange & Tildesley, J. Chem. Phys. 116, 2002, 8649), the quaternion
 /// form of the symplectic splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107, 1997, 5840).
 ///
 /// The free Hamiltonian T = Σ_k L_k²/(2 I_k) (L_k body components) is split into its three terms; each
 /// is a rotation about one body axis at the fixed rate ω_k = L_k / I_k and is integrated exactly. The
-/// step is the symmetric composition R3(h/2) R2(h/2) R1(h) R2(h/2) R3(h/2) (Miller et al. eq. 22).
+/// step is the symmetric composition R3(h/2) R2(h/2) R1(h) R2(h/2) R3(h/2) (Miller et al. 2002).
 /// In NO_SQUISH's variables, R_k(t) maps q -> cos(ζ t) q + sin(ζ t) P_k q with ζ = L_k/(2 I_k): that is
 /// q -> q ⊗ (cos ζt, sin ζt e_k), a body-axis rotation by ω_k t, and it leaves the space-frame angular
 /// momentum unchanged. We store the space-frame L, so the conjugate momentum p = 2 S(q)(0, L_body) need

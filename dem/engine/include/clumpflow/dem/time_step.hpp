@@ -3,9 +3,9 @@
 /// an impact velocity, and the check that refuses a time step above the limits unless forced.
 ///
 ///   T_R = π R sqrt(ρ/G) / (0.1631 ν + 0.8766),  G = E / (2(1 + ν))
-///         (Rayleigh-wave crossing time; Thornton & Randall 1988; Li, Xu & Thornton, Powder Technol. 160, 2005, 219, eq. 1)
+///         (Rayleigh-wave crossing time; Thornton & Randall 1988; Li, Xu & Thornton, Powder Technol. 160, 2005, 219)
 ///   t_c = 2.9432 δ_max / v = 2.868 (m*² / (R* E*² v))^(1/5),  δ_max = (15 m* v² / (16 E* sqrt(R*)))^(2/5)
-///         (Hertz impact duration; Johnson, Contact Mechanics 1985, eqs. 11.23–11.24;
+///         (Hertz impact duration; Johnson, Contact Mechanics 1985, ch. 11;
 ///          the constant is 2 (2/5) B(2/5, 1/2) = 2.9432)
 /// Default limits follow LIGGGHTS `fix check/timestep/gran` (warns above 20 % of T_R and 10 % of t_c).
 #include <cstddef>
