@@ -91,6 +91,22 @@ double rocking_amplitude(double rolling_friction, double radius) {
   return rolling_friction * weight / (8.0 * g_star * std::sqrt(radius * static_overlap));
 }
 
+/// A sphere launched rolling at 0.1 m/s with resistance mu_r: the run, the analytic deceleration
+/// -(5/7) mu_r g, the analytic stopping time and the measured deceleration between 10 % and 80 % of it.
+struct Deceleration {
+  RollingRun run;
+  double expected, stop, measured;
+};
+Deceleration decelerate(RollingModel model, const char* name, double mu_r) {
+  const double v0 = 0.1, g = 9.81;
+  Deceleration d{roll(model, mu_r, v0, 0.4), -5.0 / 7.0 * mu_r * g, 0.0, 0.0};
+  d.stop = v0 / -d.expected;
+  d.measured = slope(d.run, 0.1 * d.stop, 0.8 * d.stop);
+  std::printf("[ measured ] %s: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, creep %.2e m\n", name,
+              d.measured, d.expected, d.run.final_speed, creep_after(d.run, d.stop + 0.02));
+  return d;
+}
+
 }  // namespace
 
 // Rolling without slip on a plane with a resisting couple M = μ_r R F_n, F_n = m g:
@@ -99,13 +115,8 @@ double rocking_amplitude(double rolling_friction, double radius) {
 // R − δ/2 rather than R (δ/R ≈ 2e-3 at rest), and the elastic normal force k_n δ equals m g only up to the
 // residual bounce after settling (decayed by e^18 ≈ 4e-6).
 TEST(Rolling, ConstantDirectionalTorqueDeceleratesAtFiveSeventhsMuRG) {
-  const double mu_r = 0.05, v0 = 0.1, g = 9.81;
-  const double expected = -5.0 / 7.0 * mu_r * g;
-  const RollingRun run = roll(RollingModel::constant_directional_torque, mu_r, v0, 0.4);
-  const double stop = v0 / -expected;
-  const double measured = slope(run, 0.1 * stop, 0.8 * stop);
-  std::printf("[ measured ] CDT: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, "
-              "creep %.2e m\n", measured, expected, run.final_speed, creep_after(run, stop + 0.02));
+  const double mu_r = 0.05;
+  const auto [run, expected, stop, measured] = decelerate(RollingModel::constant_directional_torque, "CDT", mu_r);
   EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
   // After the stop the CDT torque flips with ω each step (the known chatter of the model, Ai et al. 2011):
   // the speed stays of the order of the velocity change over a step, |a| h (3.5e-5 m/s × a few), and the
@@ -118,13 +129,8 @@ TEST(Rolling, ConstantDirectionalTorqueDeceleratesAtFiveSeventhsMuRG) {
 // at μ_r R |F_n| (same tolerance); after the stop the spring holds the sphere: it rocks (EPSD2 has no
 // dashpot) but its centre stays within twice the rocking amplitude μ_r m g / k_t of where it stopped.
 TEST(Rolling, ElasticPlasticSpringDeceleratesThenHolds) {
-  const double mu_r = 0.05, v0 = 0.1, g = 9.81;
-  const double expected = -5.0 / 7.0 * mu_r * g;
-  const RollingRun run = roll(RollingModel::elastic_plastic_spring, mu_r, v0, 0.4);
-  const double stop = v0 / -expected;
-  const double measured = slope(run, 0.1 * stop, 0.8 * stop);
-  std::printf("[ measured ] EPSD2: deceleration %.5f m/s^2 (analytic %.5f), speed after stopping %.2e m/s, "
-              "creep %.2e m\n", measured, expected, run.final_speed, creep_after(run, stop + 0.02));
+  const double mu_r = 0.05;
+  const auto [run, expected, stop, measured] = decelerate(RollingModel::elastic_plastic_spring, "EPSD2", mu_r);
   EXPECT_NEAR(measured, expected, 0.01 * std::abs(expected));
   EXPECT_LT(creep_after(run, stop + 0.02), 2 * rocking_amplitude(mu_r, run.radius));
 }
