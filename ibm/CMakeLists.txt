@@ -11,6 +11,7 @@ add_library(clumpflow_ibm
   src/fractional_step.cpp
   src/marker_transfer.cpp
   src/direct_forcing.cpp
+  src/convergence_monitor.cpp
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)
