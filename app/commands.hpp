@@ -21,4 +21,7 @@ Command register_clump_make(CLI::App& clump);
 /// `clumpflow drag FILE --re RE (--angle DEG | --dir X,Y,Z) ...` and its sweep form
 Command register_drag(CLI::App& app);
 
+/// `clumpflow ibm SCENE.yaml [-o DIR] [PETSc options]`
+Command register_ibm(CLI::App& app);
+
 }  // namespace clumpflow::app

@@ -12,7 +12,14 @@ add_library(clumpflow_ibm
   src/marker_transfer.cpp
   src/direct_forcing.cpp
   src/convergence_monitor.cpp
+  src/ibm_scene.cpp
+  src/placed_body.cpp
+  src/body_grid.cpp
+  src/run_guards.cpp
+  src/force_history.cpp
+  src/ibm_run.cpp
+  src/field_output.cpp
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)
-target_link_libraries(clumpflow_ibm PUBLIC clumpflow::core clumpflow::geometry PkgConfig::PETSc MPI::MPI_CXX PRIVATE clumpflow::options)
+target_link_libraries(clumpflow_ibm PUBLIC clumpflow::core clumpflow::geometry PkgConfig::PETSc MPI::MPI_CXX PRIVATE HDF5::HDF5 clumpflow::options)

@@ -19,12 +19,16 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
   CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
   CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(velocity_ksp_, PETSC_TRUE));
   CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
+  CLUMPFLOW_PETSC(KSPSetUp(velocity_ksp_));  // reads every -ibm_velocity_ option now
+  projection_.poisson().use_solution_as_initial_guess(true);  // phi of the last step is the guess for this one
   for (Vec* v : {&velocity_, &convection_, &convection_old_, &rhs_, &work_, &pressure_gradient_}) {
     CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
   }
   for (Vec* v : {&pressure_, &phi_}) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), v));
   CLUMPFLOW_PETSC(PetscLogStageGetId("ibm predict", &predict_stage_));
   if (predict_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm predict", &predict_stage_));
+  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm force", &force_stage_));
+  if (force_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm force", &force_stage_));
   CLUMPFLOW_PETSC(PetscLogStageGetId("ibm project", &project_stage_));
   if (project_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm project", &project_stage_));
 }
@@ -49,6 +53,7 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
   balance_outflow(velocity_);
   CLUMPFLOW_PETSC(KSPGetIterationNumber(velocity_ksp_, &stats.velocity_iterations));
+  CLUMPFLOW_PETSC(KSPGetConvergedReason(velocity_ksp_, &stats.velocity_reason));
   CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
   CLUMPFLOW_PETSC(PetscLogStagePop());
 }
@@ -104,7 +109,9 @@ void FractionalStep::balance_outflow(Vec velocity) const {
 
 void FractionalStep::project_and_correct(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(project_stage_));
-  stats.pressure_iterations = projection_.project(velocity_, phi_).iterations;  // u = u* - G phi
+  const PoissonSolveStats poisson = projection_.project(velocity_, phi_);  // u = u* - G phi
+  stats.pressure_iterations = poisson.iterations;
+  stats.pressure_reason = poisson.reason;
   CLUMPFLOW_PETSC(VecAXPY(pressure_, 1.0 / dt_, phi_));                        // p += phi / dt
   CLUMPFLOW_PETSC(PetscLogStagePop());
 }
@@ -112,7 +119,11 @@ void FractionalStep::project_and_correct(StepStats& stats) {
 StepStats FractionalStep::step() {
   StepStats stats;
   predict(stats);
-  if (forcing_) stats.forcing = forcing_->apply(velocity_, dt_);
+  if (forcing_) {
+    CLUMPFLOW_PETSC(PetscLogStagePush(force_stage_));
+    stats.forcing = forcing_->apply(velocity_, dt_);
+    CLUMPFLOW_PETSC(PetscLogStagePop());
+  }
   project_and_correct(stats);
   first_step_ = false;
   time_ += dt_;

@@ -28,6 +28,7 @@ PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBo
   // on the true residual, so "divergence-free to rtol" holds for the volume-weighted divergence itself
   CLUMPFLOW_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
   CLUMPFLOW_PETSC(KSPSetFromOptions(ksp_));
+  CLUMPFLOW_PETSC(KSPSetUp(ksp_));  // builds the multigrid hierarchy now, so every -ibm_pressure_ option is read before the run
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), &scaled_rhs_));
 }
 
@@ -84,6 +85,10 @@ void PressurePoisson::assemble() {
     CLUMPFLOW_PETSC(MatSetNullSpace(matrix_, constants));
     CLUMPFLOW_PETSC(MatNullSpaceDestroy(&constants));
   }
+}
+
+void PressurePoisson::use_solution_as_initial_guess(bool enabled) {
+  CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(ksp_, enabled ? PETSC_TRUE : PETSC_FALSE));
 }
 
 PoissonSolveStats PressurePoisson::solve(Vec rhs, Vec solution) {

@@ -22,6 +22,8 @@ namespace clumpflow::ibm {
 struct StepStats {
   PetscInt velocity_iterations = 0;
   PetscInt pressure_iterations = 0;
+  KSPConvergedReason velocity_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the viscous solve failed
+  KSPConvergedReason pressure_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the Poisson solve failed
   ForcingResult forcing;  ///< body force and torque (zero without a body)
 };
 
@@ -60,7 +62,7 @@ class FractionalStep {
   KSP velocity_ksp_ = nullptr;
   Vec velocity_ = nullptr, pressure_ = nullptr;
   Vec convection_ = nullptr, convection_old_ = nullptr, rhs_ = nullptr, work_ = nullptr, phi_ = nullptr, pressure_gradient_ = nullptr;
-  PetscLogStage predict_stage_ = 0, project_stage_ = 0;
+  PetscLogStage predict_stage_ = 0, force_stage_ = 0, project_stage_ = 0;
 };
 
 }  // namespace clumpflow::ibm

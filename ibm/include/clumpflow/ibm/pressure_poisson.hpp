@@ -48,6 +48,9 @@ class PressurePoisson {
   /// Solves div(grad p) = f for p; `rhs` holds f at the cell centres (it is not modified).
   PoissonSolveStats solve(Vec rhs, Vec solution);
 
+  /// Start each solve from the values already in `solution` (the previous step's potential) instead of zero.
+  void use_solution_as_initial_guess(bool enabled);
+
  private:
   void assemble();
 

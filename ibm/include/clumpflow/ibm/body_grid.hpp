@@ -1,0 +1,24 @@
+#pragma once
+/// @brief The grid of a resolved run around a placed body: on each axis a uniform box of whole cells of
+/// size h = 1/resolution covering the body's extent plus a margin (at least 3 h, so every marker's
+/// 3-cell kernel stays in uniform cells), geometric stretching from there to the domain ends.
+#include <array>
+
+#include "clumpflow/ibm/ibm_scene.hpp"
+#include "clumpflow/ibm/placed_body.hpp"
+#include "clumpflow/ibm/stretched_grid.hpp"
+
+namespace clumpflow::ibm {
+
+struct BodyGrid {
+  std::array<StretchedAxis, 3> axes;
+  double spacing = 0.0;            ///< h, d_V
+  bool body_in_uniform_cells = false;  ///< every cell under the body's bounding box is uniform
+  double blockage_ratio = 0.0;     ///< projected body area / domain cross-section
+  std::size_t cell_count = 0;
+};
+
+/// Throws InputError naming the scene's domain keys when the body does not fit inside the domain.
+[[nodiscard]] BodyGrid make_body_grid(const IbmScene& scene, const PlacedBody& body);
+
+}  // namespace clumpflow::ibm

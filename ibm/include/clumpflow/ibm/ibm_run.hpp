@@ -1,0 +1,26 @@
+#pragma once
+/// @brief One resolved run (`clumpflow ibm SCENE.yaml`): places the body, builds the grid, steps the
+/// flow to the scene's end criterion and writes summary.json, forces.csv (and fields on request) into
+/// the output folder. PETSc must be initialised; every rank calls it.
+#include <filesystem>
+#include <string>
+
+#include "clumpflow/ibm/ibm_scene.hpp"
+
+namespace clumpflow::ibm {
+
+struct IbmRunOptions {
+  std::filesystem::path output_directory;
+  std::string version;
+  std::string command_line;
+  bool progress = true;  ///< step, time, c_D, rate and ETA on stderr (rank 0), every few seconds
+};
+
+enum class RunStatus { converged, max_time_reached, diverged };
+
+/// Runs the scene. Bad input (scene values the grid or body cannot take, unused PETSc options) throws
+/// InputError before anything is written. A diverging run writes its summary with status "diverged" and
+/// the step, location and cause, keeps the force history of the steps before, and returns `diverged`.
+RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options);
+
+}  // namespace clumpflow::ibm

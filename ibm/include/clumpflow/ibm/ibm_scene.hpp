@@ -1,0 +1,56 @@
+#pragma once
+/// @brief The scene of one resolved run (`clumpflow ibm SCENE.yaml`): a fixed body in a uniform stream.
+/// The run is non-dimensional: lengths in d_V (volume-equivalent diameter), speeds in U, times in d_V/U,
+/// kinematic viscosity 1/Re. Schema and defaults: docs/ibm_scene.md.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+
+#include "clumpflow/core/scene_node.hpp"
+#include "clumpflow/geometry/clump.hpp"
+
+namespace clumpflow::ibm {
+
+struct IbmBodySpec {
+  std::string description;               ///< e.g. "clump tetrahedron_4spheres.txt (4 spheres)"
+  geometry::Clump clump;                 ///< the body's spheres, in the file's units and frame
+};
+
+struct IbmDomainSpec {
+  double upstream = 5.0;       ///< inflow plane distance before the centre of mass, d_V
+  double downstream = 10.0;    ///< outflow plane distance after it, d_V
+  double lateral = 5.0;        ///< half width in y and z, d_V
+  double margin = 0.25;        ///< uniform cells this far beyond the body's extent, d_V
+  double stretch_ratio = 1.1;  ///< largest ratio of neighbouring cells outside the uniform box
+};
+
+enum class EndMode { steady, unsteady };
+
+struct IbmEndSpec {
+  EndMode mode = EndMode::steady;
+  double max_time = 100.0;        ///< d_V/U
+  double tolerance = 1e-3;        ///< relative: remaining transient (steady) or standard error (unsteady)
+  double check_interval = 1.0;    ///< d_V/U between convergence checks (steady samples)
+  double minimum_window = 20.0;   ///< unsteady: shortest averaging window, d_V/U
+};
+
+struct IbmScene {
+  std::filesystem::path source;
+  IbmBodySpec body;
+  double reynolds = 0.0;                                ///< U d_V / nu
+  Eigen::Vector3d flow_direction = Eigen::Vector3d::UnitX();  ///< in the body frame (unit)
+  double angle_degrees = 0.0;                           ///< when given as an angle in the body x-y plane
+  IbmDomainSpec domain;
+  double resolution = 16.0;   ///< d_V / h
+  double cfl = 0.4;           ///< U dt / h
+  IbmEndSpec end;
+  int forcing_iterations = 2;       ///< multi-direct forcing iterations (Breugem 2012 uses 2)
+  double marker_retraction = 0.3;   ///< inward marker shift, in h (Breugem 2012: 0.3 h for spheres)
+  bool write_fields = false;        ///< HDF5 + XDMF of the final velocity and pressure
+  int force_interval = 1;           ///< steps between rows of the force history
+};
+
+/// Reads and checks a scene; throws InputError naming file, line, key, value and expectation.
+[[nodiscard]] IbmScene read_ibm_scene(const SceneNode& root);
+
+}  // namespace clumpflow::ibm

@@ -1,0 +1,26 @@
+#pragma once
+/// @brief Numerical guards of a resolved run (ARCHITECTURE.md "Numerical guards"): after every step the
+/// velocity must be finite and the CFL number below its limit, the linear solvers must have converged.
+/// A failed guard stops the run at once with the step, the location and the cause.
+#include <petscvec.h>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "clumpflow/ibm/staggered_layout.hpp"
+
+namespace clumpflow::ibm {
+
+class RunDiverged : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// First non-finite face velocity on any rank, as "u at (x, y, z)"; nullopt when all are finite.
+[[nodiscard]] std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity);
+
+/// Largest |u_d| dt / h_d over the faces (collective).
+[[nodiscard]] double max_cfl_number(const StaggeredLayout& layout, Vec velocity, double dt);
+
+}  // namespace clumpflow::ibm

@@ -1,0 +1,282 @@
+#include "clumpflow/ibm/ibm_run.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <numbers>
+#include <stdexcept>
+
+#include "clumpflow/core/atomic_file.hpp"
+#include "clumpflow/core/input_error.hpp"
+#include "clumpflow/ibm/body_grid.hpp"
+#include "clumpflow/ibm/convergence_monitor.hpp"
+#include "clumpflow/ibm/face_loops.hpp"
+#include "clumpflow/ibm/field_output.hpp"
+#include "clumpflow/ibm/force_history.hpp"
+#include "clumpflow/ibm/fractional_step.hpp"
+#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/ibm/run_guards.hpp"
+#include "clumpflow/ibm/stag_arrays.hpp"
+
+namespace clumpflow::ibm {
+namespace {
+
+constexpr double kCflLimit = 1.0;  // AB2 convection is unstable well before U dt/h = 1
+
+using Json = nlohmann::ordered_json;
+
+int world_rank() {
+  int rank = 0;
+  MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
+  return rank;
+}
+
+/// Unused PETSc options are bad input (a misspelt -ibm_pressure_ksp_typ would otherwise be ignored).
+void refuse_unused_petsc_options() {
+  PetscInt count = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  CLUMPFLOW_PETSC(PetscOptionsLeftGet(nullptr, &count, &names, &values));
+  std::string name, value;
+  if (count > 0) name = names[0], value = values[0] ? values[0] : "";
+  CLUMPFLOW_PETSC(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
+  if (!name.empty()) {
+    throw_input_error("command line", "-" + name, value, "a PETSc option this run uses (prefixes ibm_pressure_, ibm_velocity_; see docs/ibm.md)");
+  }
+}
+
+std::string petsc_options_used() {
+  char* all = nullptr;
+  CLUMPFLOW_PETSC(PetscOptionsGetAll(nullptr, &all));
+  std::string text = all ? all : "";
+  CLUMPFLOW_PETSC(PetscFree(all));
+  return text;
+}
+
+Json estimate_json(const CoefficientEstimate& e) {
+  return Json{{"value", e.value}, {"uncertainty", std::isfinite(e.uncertainty) ? Json(e.uncertainty) : Json(nullptr)},
+              {"window", {e.window_start, e.window_end}}, {"samples", e.samples}};
+}
+
+double median(std::vector<double> values) {
+  if (values.empty()) return 0.0;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
+  return values[values.size() / 2];
+}
+
+/// Six monitors, one per coefficient (c_D, c_L,y, c_L,z, c_T,x, c_T,y, c_T,z).
+class CoefficientMonitors {
+ public:
+  explicit CoefficientMonitors(const IbmEndSpec& end) : end_(end) {
+    for (int c = 0; c < 6; ++c) {
+      steady_.emplace_back(end.tolerance);
+      unsteady_.emplace_back(end.tolerance, end.minimum_window);
+    }
+  }
+  void add_step(double time, const std::array<double, 6>& values) {
+    if (end_.mode == EndMode::unsteady)
+      for (std::size_t c = 0; c < 6; ++c) unsteady_[c].add(time, values[c]);
+  }
+  void add_check(double time, const std::array<double, 6>& values) {
+    if (end_.mode == EndMode::steady)
+      for (std::size_t c = 0; c < 6; ++c) steady_[c].add(time, values[c]);
+  }
+  [[nodiscard]] CoefficientEstimate estimate(std::size_t c) const {
+    return end_.mode == EndMode::steady ? steady_[c].estimate() : unsteady_[c].estimate();
+  }
+
+ private:
+  IbmEndSpec end_;
+  std::vector<SteadyMonitor> steady_;
+  std::vector<UnsteadyMonitor> unsteady_;
+};
+
+Json scene_echo(const IbmScene& scene) {
+  return Json{{"file", scene.source.string()},
+              {"body", scene.body.description},
+              {"reynolds", scene.reynolds},
+              {"flow_direction_body_frame", {scene.flow_direction.x(), scene.flow_direction.y(), scene.flow_direction.z()}},
+              {"angle_degrees", scene.angle_degrees},
+              {"resolution_dv_over_h", scene.resolution},
+              {"domain", {{"upstream", scene.domain.upstream}, {"downstream", scene.domain.downstream}, {"lateral", scene.domain.lateral},
+                          {"margin", scene.domain.margin}, {"stretch_ratio", scene.domain.stretch_ratio}}},
+              {"cfl", scene.cfl},
+              {"end", {{"mode", scene.end.mode == EndMode::steady ? "steady" : "unsteady"}, {"max_time", scene.end.max_time},
+                       {"tolerance", scene.end.tolerance}, {"check_interval", scene.end.check_interval},
+                       {"minimum_window", scene.end.minimum_window}}},
+              {"forcing", {{"iterations", scene.forcing_iterations}, {"retraction_over_h", scene.marker_retraction}}},
+              {"output", {{"fields", scene.write_fields}, {"force_interval", scene.force_interval}}}};
+}
+
+}  // namespace
+
+RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const bool root = world_rank() == 0;
+  int ranks = 1;
+  MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
+
+  // --- set-up: everything that can refuse input happens before any output exists ---
+  const double h = 1.0 / scene.resolution;
+  PlacedBody body;
+  try {
+    body = place_body(scene.body.clump, scene.flow_direction, h, scene.marker_retraction * h);
+  } catch (const std::invalid_argument& error) {
+    throw_input_error(scene.source.string(), "forcing.retraction", fmt::format("{} h", scene.marker_retraction), error.what());
+  }
+  const BodyGrid grid = make_body_grid(scene, body);
+  if (!grid.body_in_uniform_cells) {
+    throw_input_error(scene.source.string(), "domain.margin", fmt::format("{}", scene.domain.margin), "a uniform box that covers the body");
+  }
+  const StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes);
+  const double nu = 1.0 / scene.reynolds, speed = 1.0;
+  const double dt = scene.cfl * grid.spacing / speed;  // CFL on the free stream; viscous term implicit (Crank-Nicolson)
+  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed));
+  DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
+  solver.set_body(&forcing);
+  refuse_unused_petsc_options();
+
+  std::filesystem::create_directories(options.output_directory);
+  ForceHistory history(options.output_directory / "forces.csv", root);
+  const double viscous_number = dt * nu / (grid.spacing * grid.spacing);
+  if (root) {
+    std::fprintf(stderr,
+                 "clumpflow ibm: built fluid grid + fixed body (no DEM, no void fraction)\n"
+                 "  body %s: d_V = %.6g, %zu markers, exposed surface %.4f d_V^2 (sphere: pi = 3.1416)\n"
+                 "  grid %zu x %zu x %zu = %zu cells, h = d_V/%.4g, body in uniform cells: %s, blockage %.4f%%\n"
+                 "  Re = %.6g, dt = %.5g d_V/U, CFL(U) = %.3g, viscous number nu dt/h^2 = %.3g (implicit), %d ranks\n",
+                 scene.body.description.c_str(), body.volume_equivalent_diameter, body.markers.size(), body.surface_area,
+                 grid.axes[0].cell_count(), grid.axes[1].cell_count(), grid.axes[2].cell_count(), grid.cell_count, scene.resolution,
+                 grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, scene.cfl, viscous_number, ranks);
+  }
+
+  // --- initial state: the free stream everywhere ---
+  {
+    const StagArrayWrite u(layout.face_dm(), solver.velocity());
+    for_each_owned_face(layout, 0, [&](const Index3& f) { u.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] = speed; });
+  }
+
+  const double dynamic_pressure_area = 0.5 * speed * speed * std::numbers::pi / 4.0;  // (1/2) U^2 pi d_V^2 / 4, d_V = 1
+  CoefficientMonitors monitors(scene.end);
+  RunStatus status = RunStatus::max_time_reached;
+  std::string message;
+  std::vector<double> step_seconds;
+  long steps = 0, pressure_iterations = 0, velocity_iterations = 0;
+  double next_check = scene.end.check_interval;
+  std::array<double, 6> last{};
+  auto last_progress = std::chrono::steady_clock::now();
+  const long max_steps = static_cast<long>(std::ceil(scene.end.max_time / dt - 1e-9));
+
+  try {
+    while (steps < max_steps) {
+      const double start = MPI_Wtime();
+      const StepStats stats = solver.step();
+      ++steps;
+      const double seconds = MPI_Wtime() - start;
+      step_seconds.push_back(seconds);
+      pressure_iterations += stats.pressure_iterations;
+      velocity_iterations += stats.velocity_iterations;
+      const Eigen::Vector3d cf = stats.forcing.body_force / dynamic_pressure_area;
+      const Eigen::Vector3d ct = stats.forcing.body_torque / dynamic_pressure_area;  // on (1/2) U^2 (pi d_V^2/4) d_V
+      last = {cf.x(), cf.y(), cf.z(), ct.x(), ct.y(), ct.z()};
+
+      if (const auto where = locate_non_finite_velocity(layout, solver.velocity())) {
+        throw RunDiverged(fmt::format("non-finite velocity at step {} (t = {:.4f}): {}", steps, solver.time(), *where));
+      }
+      if (!std::isfinite(cf.norm()) || !std::isfinite(ct.norm())) {
+        throw RunDiverged(fmt::format("non-finite body force at step {} (t = {:.4f})", steps, solver.time()));
+      }
+      if (stats.pressure_reason < 0) {
+        throw RunDiverged(fmt::format("pressure Poisson solve failed at step {} (KSP reason {})", steps, int(stats.pressure_reason)));
+      }
+      if (stats.velocity_reason < 0) {
+        throw RunDiverged(fmt::format("viscous solve failed at step {} (KSP reason {})", steps, int(stats.velocity_reason)));
+      }
+      if (const double cfl = max_cfl_number(layout, solver.velocity(), dt); cfl > kCflLimit) {
+        throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}): lower time.cfl", cfl, kCflLimit, steps, solver.time()));
+      }
+      if (steps % scene.force_interval == 0) {
+        history.write({steps, solver.time(), cf, ct, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
+      }
+      monitors.add_step(solver.time(), last);
+      if (solver.time() >= next_check - 1e-9 * dt) {
+        next_check += scene.end.check_interval;
+        monitors.add_check(solver.time(), last);
+        if (monitors.estimate(0).converged) {
+          status = RunStatus::converged;
+          break;
+        }
+      }
+      const auto now = std::chrono::steady_clock::now();
+      if (options.progress && root && now - last_progress > std::chrono::seconds(5)) {
+        last_progress = now;
+        const double per_step = median(step_seconds);
+        std::fprintf(stderr, "  step %ld  t = %.3f  c_D = %.5f  %.3f s/step  %.1f Poisson its/step  ETA (max_time) %.0f s\n", steps,
+                     solver.time(), cf.x(), per_step, double(pressure_iterations) / double(steps), per_step * double(max_steps - steps));
+      }
+    }
+  } catch (const RunDiverged& error) {
+    status = RunStatus::diverged;
+    message = error.what();
+  }
+  if (status == RunStatus::converged) message = fmt::format("c_D converged to relative {} at t = {:.3f}", scene.end.tolerance, solver.time());
+  if (status == RunStatus::max_time_reached) message = fmt::format("max_time {} reached before convergence", scene.end.max_time);
+  if (scene.write_fields && status != RunStatus::diverged) {
+    write_cell_fields(layout, solver.velocity(), solver.pressure(), options.output_directory, "fields", solver.time());
+  }
+
+  // --- summary ---
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double per_step = median(step_seconds);
+  const char* names[6] = {"c_d", "c_l_y", "c_l_z", "c_t_x", "c_t_y", "c_t_z"};
+  Json results;
+  for (std::size_t c = 0; c < 6; ++c) results[names[c]] = estimate_json(monitors.estimate(c));
+  results["last_step"] = Json{{"c_d", last[0]}, {"c_l_y", last[1]}, {"c_l_z", last[2]}, {"c_t_x", last[3]}, {"c_t_y", last[4]}, {"c_t_z", last[5]}};
+  Json summary{
+      {"program", "clumpflow ibm"},
+      {"version", options.version},
+      {"command_line", options.command_line},
+      {"status", status == RunStatus::converged ? "converged" : status == RunStatus::diverged ? "diverged" : "max_time_reached"},
+      {"converged", status == RunStatus::converged},
+      {"message", message},
+      {"scene", scene_echo(scene)},
+      {"body", {{"volume_equivalent_diameter", body.volume_equivalent_diameter},
+                {"centre_of_mass", {body.centre_of_mass.x(), body.centre_of_mass.y(), body.centre_of_mass.z()}},
+                {"rotation_body_to_solver_wxyz", {body.rotation.w(), body.rotation.x(), body.rotation.y(), body.rotation.z()}},
+                {"markers", body.markers.size()},
+                {"exposed_surface_dv2", body.surface_area},
+                {"projected_area_dv2", body.projected_area}}},
+      {"grid", {{"cells", grid.cell_count},
+                {"cells_per_axis", {grid.axes[0].cell_count(), grid.axes[1].cell_count(), grid.axes[2].cell_count()}},
+                {"spacing_dv", grid.spacing},
+                {"stretch_ratios_used", {grid.axes[0].stretch_ratio_low, grid.axes[0].stretch_ratio_high, grid.axes[1].stretch_ratio_low,
+                                         grid.axes[1].stretch_ratio_high}},
+                {"body_in_uniform_cells", grid.body_in_uniform_cells},
+                {"blockage_ratio", grid.blockage_ratio}}},
+      {"time_step", {{"dt", dt}, {"cfl_free_stream", scene.cfl}, {"viscous_number", viscous_number}}},
+      {"results", results},
+      {"run", {{"ranks", ranks},
+               {"steps", steps},
+               {"simulated_time", solver.time()},
+               {"wall_seconds", wall},
+               {"seconds_per_step_median", per_step},
+               {"seconds_per_step_per_million_cells", per_step / (double(grid.cell_count) * 1e-6)},
+               {"poisson_iterations_per_step", steps ? double(pressure_iterations) / double(steps) : 0.0},
+               {"velocity_iterations_per_step", steps ? double(velocity_iterations) / double(steps) : 0.0}}},
+      {"coefficients_note", "forces on (1/2) rho U^2 pi d_V^2/4, torques on the same times d_V, about the centre of mass; solver frame: "
+                            "x along the stream, z the body z axis for angles in the body x-y plane"},
+      {"petsc_options", petsc_options_used()},
+  };
+  if (root) {
+    write_text_atomically(options.output_directory / "summary.json", summary.dump(2) + "\n");
+    std::fprintf(stderr, "clumpflow ibm: %s; c_D = %.5f +- %.2g after %ld steps, %.1f s (%.3f s/step)\n", message.c_str(),
+                 monitors.estimate(0).value, monitors.estimate(0).uncertainty, steps, wall, per_step);
+  }
+  return status;
+}
+
+}  // namespace clumpflow::ibm

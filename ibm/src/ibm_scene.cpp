@@ -1,0 +1,100 @@
+#include "clumpflow/ibm/ibm_scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "clumpflow/geometry/clump_io.hpp"
+
+namespace clumpflow::ibm {
+namespace {
+
+IbmBodySpec read_body(const SceneNode& node) {
+  node.allow_only({"clump", "sphere"});
+  if (node.has("clump") == node.has("sphere")) node.fail("exactly one of 'clump: FILE' or 'sphere: {diameter: D}'");
+  IbmBodySpec body;
+  if (const auto file = node.optional("clump")) {
+    const auto path = file->as_path();
+    auto read = geometry::read_clump_file(path);
+    body.clump = std::move(read.clump);
+    body.description = fmt::format("clump {} ({} spheres)", path.filename().string(), body.clump.spheres.size());
+    return body;
+  }
+  const auto sphere = node.required("sphere");
+  sphere.allow_only({"diameter"});
+  const double diameter = sphere.required("diameter").as_positive();
+  body.clump.name = "sphere";
+  body.clump.spheres = {{Eigen::Vector3d::Zero(), 0.5 * diameter}};
+  body.description = fmt::format("sphere d={}", diameter);
+  return body;
+}
+
+void read_flow(const SceneNode& node, IbmScene& scene) {
+  node.allow_only({"reynolds", "angle", "direction"});
+  scene.reynolds = node.required("reynolds").as_positive();
+  if (node.has("angle") && node.has("direction")) node.fail("either 'angle' (degrees) or 'direction' ([x, y, z]), not both");
+  if (const auto angle = node.optional("angle")) {
+    scene.angle_degrees = angle->as_number_in(-360.0, 360.0);
+    scene.flow_direction = geometry::flow_direction(scene.angle_degrees);
+  } else if (const auto direction = node.optional("direction")) {
+    const Eigen::Vector3d d = direction->as_vector3();
+    if (!(d.norm() > 0.0)) direction->fail("a non-zero direction");
+    scene.flow_direction = d.normalized();
+    scene.angle_degrees = std::atan2(scene.flow_direction.y(), scene.flow_direction.x()) * 180.0 / 3.141592653589793;
+  }
+}
+
+void read_domain(const SceneNode& node, IbmDomainSpec& domain) {
+  node.allow_only({"upstream", "downstream", "lateral", "margin", "stretch_ratio"});
+  domain.upstream = node.positive_or("upstream", domain.upstream);
+  domain.downstream = node.positive_or("downstream", domain.downstream);
+  domain.lateral = node.positive_or("lateral", domain.lateral);
+  if (const auto margin = node.optional("margin")) domain.margin = margin->as_non_negative();
+  if (const auto ratio = node.optional("stretch_ratio")) domain.stretch_ratio = ratio->as_number_in(1.0, 1.5);
+}
+
+void read_end(const SceneNode& node, IbmEndSpec& end) {
+  node.allow_only({"mode", "max_time", "tolerance", "check_interval", "minimum_window"});
+  if (const auto mode = node.optional("mode")) end.mode = mode->as_choice({"steady", "unsteady"}) == "steady" ? EndMode::steady : EndMode::unsteady;
+  end.max_time = node.positive_or("max_time", end.max_time);
+  if (const auto tolerance = node.optional("tolerance")) end.tolerance = tolerance->as_number_in(1e-8, 0.5);
+  end.check_interval = node.positive_or("check_interval", end.check_interval);
+  end.minimum_window = node.positive_or("minimum_window", end.minimum_window);
+  if (end.minimum_window >= end.max_time && end.mode == EndMode::unsteady) {
+    node.required("minimum_window").fail(fmt::format("a window shorter than max_time = {}", end.max_time));
+  }
+}
+
+void read_forcing(const SceneNode& node, IbmScene& scene) {
+  node.allow_only({"iterations", "retraction"});
+  if (const auto iterations = node.optional("iterations")) scene.forcing_iterations = static_cast<int>(iterations->as_integer_at_least(1));
+  if (const auto retraction = node.optional("retraction")) scene.marker_retraction = retraction->as_number_in(0.0, 1.0);
+}
+
+void read_output(const SceneNode& node, IbmScene& scene) {
+  node.allow_only({"fields", "force_interval"});
+  scene.write_fields = node.bool_or("fields", scene.write_fields);
+  if (const auto interval = node.optional("force_interval")) scene.force_interval = static_cast<int>(interval->as_integer_at_least(1));
+}
+
+}  // namespace
+
+IbmScene read_ibm_scene(const SceneNode& root) {
+  root.allow_only({"body", "flow", "domain", "resolution", "time", "end", "forcing", "output"});
+  IbmScene scene;
+  scene.source = root.source();
+  scene.body = read_body(root.required("body"));
+  read_flow(root.required("flow"), scene);
+  if (const auto domain = root.optional("domain")) read_domain(*domain, scene.domain);
+  if (const auto resolution = root.optional("resolution")) scene.resolution = resolution->as_number_in(2.0, 256.0);
+  if (const auto time = root.optional("time")) {
+    time->allow_only({"cfl"});
+    if (const auto cfl = time->optional("cfl")) scene.cfl = cfl->as_number_in(1e-4, 1.0);
+  }
+  if (const auto end = root.optional("end")) read_end(*end, scene.end);
+  if (const auto forcing = root.optional("forcing")) read_forcing(*forcing, scene);
+  if (const auto output = root.optional("output")) read_output(*output, scene);
+  return scene;
+}
+
+}  // namespace clumpflow::ibm
