@@ -10,6 +10,7 @@ add_library(clumpflow_geometry
   src/direction_table.cpp
   src/free_volume.cpp
   src/surface_markers.cpp
+  src/marker_placement.cpp
 )
 add_library(clumpflow::geometry ALIAS clumpflow_geometry)
 target_include_directories(clumpflow_geometry PUBLIC include PRIVATE src)

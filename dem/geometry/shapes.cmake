@@ -6,6 +6,11 @@ target_sources(clumpflow_geometry PRIVATE
   src/shapes/triangle_mesh.cpp
   src/shapes/generator.cpp
   src/shapes/fit_report.cpp
+  src/shapes/meridian_profile.cpp
+  src/shapes/revolution_markers.cpp
+  src/shapes/cuboid_markers.cpp
+  src/shapes/mesh_markers.cpp
+  src/shapes/body_markers.cpp
 )
 target_link_libraries(clumpflow_geometry PRIVATE CGAL::CGAL)
 # GCC's -Wmaybe-uninitialized misfires on boost::optional inside CGAL's Side_of_triangle_mesh when

@@ -1,3 +1,3 @@
 clumpflow_add_gtest(geometry_unit_tests unit
-  SOURCES clump_io_test.cpp mass_properties_test.cpp surface_test.cpp projection_test.cpp shadowing_test.cpp direction_table_test.cpp free_volume_test.cpp surface_markers_test.cpp
+  SOURCES clump_io_test.cpp mass_properties_test.cpp surface_test.cpp projection_test.cpp shadowing_test.cpp direction_table_test.cpp free_volume_test.cpp surface_markers_test.cpp marker_placement_test.cpp
   LIBS clumpflow::geometry)

@@ -1,6 +1,6 @@
 # Shape generators: analytic closed forms, meshes, generators, fit reports (docs/shapes.md).
 clumpflow_add_gtest(shapes_unit_tests unit
-  SOURCES analytic_shapes_test.cpp axial_chain_test.cpp triangle_mesh_test.cpp generator_test.cpp fit_report_test.cpp
+  SOURCES analytic_shapes_test.cpp axial_chain_test.cpp triangle_mesh_test.cpp generator_test.cpp fit_report_test.cpp body_markers_test.cpp
   LIBS clumpflow::geometry)
 
 # Writes the shipped clump files and meshes (studies/clumps/) and prints the fit tables of

@@ -15,7 +15,7 @@ struct SurfaceMarker {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, body frame (retracted)
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();   ///< outward unit normal of the sphere
   double area = 0.0;                                   ///< m^2
-  std::size_t sphere = 0;                              ///< index of the sphere it lies on
+  std::size_t sphere = 0;  ///< index of the sphere it lies on (body markers: the surface patch, body_markers.hpp)
 };
 
 /// Markers of every sphere's exposed surface; throws std::invalid_argument for spacing <= 0 or a retraction
