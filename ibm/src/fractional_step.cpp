@@ -6,17 +6,26 @@
 #include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
+namespace {
+// Relative tolerances of the two solves (overridable as -ibm_pressure_ksp_rtol, -ibm_velocity_ksp_rtol). On the
+// PetIBM sphere grid, 1e-5 instead of 1e-8 for the pressure changes c_D by < 1e-6 relative (docs/ibm.md).
+constexpr double kPoissonTolerance = 1e-6;
+constexpr double kViscousTolerance = 1e-8;
+}  // namespace
 
 FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
                                const FlowBoundaries& boundaries)
-    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout) {
+    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout, kPoissonTolerance) {
   boundaries_.validate();
   helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
   CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, "ibm_velocity_"));
   CLUMPFLOW_PETSC(KSPSetOperators(velocity_ksp_, helmholtz_, helmholtz_));
   CLUMPFLOW_PETSC(KSPSetType(velocity_ksp_, KSPGMRES));
-  CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, 1e-10, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
+  CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, kViscousTolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
+  PC velocity_pc = nullptr;
+  CLUMPFLOW_PETSC(KSPGetPC(velocity_ksp_, &velocity_pc));
+  CLUMPFLOW_PETSC(PCSetType(velocity_pc, PCJACOBI));  // I - (dt nu/2) L is diagonally dominant: Jacobi beats ILU per step
   CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(velocity_ksp_, PETSC_TRUE));
   CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetUp(velocity_ksp_));  // reads every -ibm_velocity_ option now

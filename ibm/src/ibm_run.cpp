@@ -124,7 +124,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   const double h = 1.0 / scene.resolution;
   PlacedBody body;
   try {
-    body = place_body(scene.body.clump, scene.flow_direction, h, scene.marker_retraction * h);
+    body = scene.body.shape ? place_body(*scene.body.shape, scene.flow_direction, h, scene.marker_retraction * h)
+                            : place_body(scene.body.clump, scene.flow_direction, h, scene.marker_retraction * h);
   } catch (const std::invalid_argument& error) {
     throw_input_error(scene.source.string(), "forcing.retraction", fmt::format("{} h", scene.marker_retraction), error.what());
   }
@@ -146,7 +147,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   if (root) {
     std::fprintf(stderr,
                  "clumpflow ibm: built fluid grid + fixed body (no DEM, no void fraction)\n"
-                 "  body %s: d_V = %.6g, %zu markers, exposed surface %.4f d_V^2 (sphere: pi = 3.1416)\n"
+                 "  body %s: d_V = %.6g, %zu markers, exposed surface %.4f d_V^2\n"
                  "  grid %zu x %zu x %zu = %zu cells, h = d_V/%.4g, body in uniform cells: %s, blockage %.4f%%\n"
                  "  Re = %.6g, dt = %.5g d_V/U, CFL(U) = %.3g, viscous number nu dt/h^2 = %.3g (implicit), %d ranks\n",
                  scene.body.description.c_str(), body.volume_equivalent_diameter, body.markers.size(), body.surface_area,

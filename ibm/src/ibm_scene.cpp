@@ -9,10 +9,46 @@
 namespace clumpflow::ibm {
 namespace {
 
+geometry::Shape read_shape(const SceneNode& node) {
+  const auto type = node.required("type").as_choice({"spheroid", "cylinder", "truncated_cone", "cuboid", "torus"});
+  geometry::Shape shape;
+  if (type == "spheroid") {
+    node.allow_only({"type", "equatorial_radius", "polar_semi_axis"});
+    shape = geometry::Spheroid{node.required("equatorial_radius").as_positive(), node.required("polar_semi_axis").as_positive()};
+  } else if (type == "cylinder") {
+    node.allow_only({"type", "diameter", "length"});
+    shape = geometry::Cylinder{node.required("diameter").as_positive(), node.required("length").as_positive()};
+  } else if (type == "truncated_cone") {
+    node.allow_only({"type", "diameter_start", "diameter_end", "length"});
+    shape = geometry::TruncatedCone{node.required("diameter_start").as_non_negative(), node.required("diameter_end").as_non_negative(),
+                                    node.required("length").as_positive()};
+  } else if (type == "cuboid") {
+    node.allow_only({"type", "length_x", "length_y", "length_z"});
+    shape = geometry::Cuboid{node.required("length_x").as_positive(), node.required("length_y").as_positive(), node.required("length_z").as_positive()};
+  } else {
+    node.allow_only({"type", "ring_radius", "tube_radius"});
+    shape = geometry::Torus{node.required("ring_radius").as_positive(), node.required("tube_radius").as_positive()};
+  }
+  geometry::validate_shape(shape, fmt::format("{}:{}", node.source(), node.location()));
+  return shape;
+}
+
 IbmBodySpec read_body(const SceneNode& node) {
-  node.allow_only({"clump", "sphere"});
-  if (node.has("clump") == node.has("sphere")) node.fail("exactly one of 'clump: FILE' or 'sphere: {diameter: D}'");
+  node.allow_only({"clump", "sphere", "shape", "mesh"});
+  const int given = int(node.has("clump")) + int(node.has("sphere")) + int(node.has("shape")) + int(node.has("mesh"));
+  if (given != 1) node.fail("exactly one of 'clump: FILE', 'sphere: {diameter: D}', 'shape: {type: ...}' or 'mesh: FILE.stl|.off'");
   IbmBodySpec body;
+  if (const auto shape = node.optional("shape")) {
+    body.shape = read_shape(*shape);
+    body.description = geometry::shape_description(*body.shape);
+    return body;
+  }
+  if (const auto mesh = node.optional("mesh")) {
+    const auto path = mesh->as_path();
+    body.shape = geometry::TriangleMesh::read(path);
+    body.description = fmt::format("mesh {}", path.filename().string());
+    return body;
+  }
   if (const auto file = node.optional("clump")) {
     const auto path = file->as_path();
     auto read = geometry::read_clump_file(path);

@@ -12,7 +12,7 @@ bool PressureBoundaries::all_neumann() const {
   return true;
 }
 
-PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries)
+PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance)
     : layout_(layout), boundaries_(boundaries) {
   CLUMPFLOW_PETSC(DMCreateMatrix(layout_.cell_dm(), &matrix_));
   assemble();
@@ -24,7 +24,7 @@ PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBo
   PC pc = nullptr;
   CLUMPFLOW_PETSC(KSPGetPC(ksp_, &pc));
   CLUMPFLOW_PETSC(PCSetType(pc, PCGAMG));
-  CLUMPFLOW_PETSC(KSPSetTolerances(ksp_, 1e-8, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
+  CLUMPFLOW_PETSC(KSPSetTolerances(ksp_, relative_tolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
   // on the true residual, so "divergence-free to rtol" holds for the volume-weighted divergence itself
   CLUMPFLOW_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));
   CLUMPFLOW_PETSC(KSPSetFromOptions(ksp_));

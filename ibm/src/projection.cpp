@@ -4,7 +4,8 @@
 
 namespace clumpflow::ibm {
 
-Projection::Projection(const StaggeredLayout& layout) : layout_(layout), operators_(layout), poisson_(layout, PressureBoundaries{}) {
+Projection::Projection(const StaggeredLayout& layout, double relative_tolerance)
+    : layout_(layout), operators_(layout), poisson_(layout, PressureBoundaries{}, relative_tolerance) {
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), &divergence_));
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), &gradient_));
 }

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
 
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
@@ -48,19 +49,12 @@ std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& lay
 }
 
 double max_cfl_number(const StaggeredLayout& layout, Vec velocity, double dt) {
-  double largest = 0.0;
-  {
-    const StagArrayRead array(layout.face_dm(), velocity);
-    for (int d = 0; d < 3; ++d) {
-      const PetscInt slot = layout.face_slot(d);
-      for_each_owned_face(layout, d, [&](const Index3& f) {
-        const PetscInt cell = std::min<PetscInt>(f[static_cast<std::size_t>(d)], layout.cells(d) - 1);
-        largest = std::max(largest, std::abs(array.get()[f[2]][f[1]][f[0]][slot]) * dt / layout.cell_width(d, cell));
-      });
-    }
-  }
-  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, PetscObjectComm(reinterpret_cast<PetscObject>(velocity))));
-  return largest;
+  PetscReal largest_speed = 0.0;
+  CLUMPFLOW_PETSC(VecNorm(velocity, NORM_INFINITY, &largest_speed));
+  double smallest_cell = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d)
+    for (PetscInt c = 0; c < layout.cells(d); ++c) smallest_cell = std::min(smallest_cell, layout.cell_width(d, c));
+  return largest_speed * dt / smallest_cell;
 }
 
 }  // namespace clumpflow::ibm

@@ -7,13 +7,17 @@
 #include <string>
 
 #include "clumpflow/core/scene_node.hpp"
+#include <optional>
+
 #include "clumpflow/geometry/clump.hpp"
+#include "clumpflow/geometry/shapes/shape.hpp"
 
 namespace clumpflow::ibm {
 
 struct IbmBodySpec {
   std::string description;               ///< e.g. "clump tetrahedron_4spheres.txt (4 spheres)"
-  geometry::Clump clump;                 ///< the body's spheres, in the file's units and frame
+  geometry::Clump clump;                 ///< the body's spheres (clump or sphere bodies), file units and frame
+  std::optional<geometry::Shape> shape;  ///< set for analytic shapes and meshes (then `clump` is empty)
 };
 
 struct IbmDomainSpec {

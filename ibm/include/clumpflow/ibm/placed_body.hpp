@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clumpflow/geometry/clump.hpp"
+#include "clumpflow/geometry/shapes/shape.hpp"
 #include "clumpflow/geometry/surface_markers.hpp"
 
 namespace clumpflow::ibm {
@@ -24,12 +25,15 @@ struct PlacedBody {
   double surface_area = 0.0;                            ///< exposed surface, d_V^2 (sum of marker areas)
 };
 
-/// Rotation taking the unit body-frame flow direction to +x (the shortest arc; about z for directions in the x-y plane).
-[[nodiscard]] Eigen::Quaterniond rotation_for_stream(const Eigen::Vector3d& body_flow_direction);
-
 /// Places `clump` for a stream along `body_flow_direction`; markers spaced `spacing` (d_V units), retracted
 /// inward by `retraction` (d_V units). Throws std::invalid_argument for a retraction beyond the smallest sphere.
 [[nodiscard]] PlacedBody place_body(const geometry::Clump& clump, const Eigen::Vector3d& body_flow_direction, double spacing,
+                                    double retraction);
+
+/// The same for an analytic shape or a mesh: markers on its whole surface (shapes/body_markers.hpp); the centre
+/// of mass from the marker quadrature of (1/4V) \oint x (x.n) dA (divergence theorem; exact for meshes).
+/// `clump` of the result stays empty.
+[[nodiscard]] PlacedBody place_body(const geometry::Shape& shape, const Eigen::Vector3d& body_flow_direction, double spacing,
                                     double retraction);
 
 }  // namespace clumpflow::ibm

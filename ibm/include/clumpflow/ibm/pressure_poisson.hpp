@@ -5,7 +5,7 @@
 /// (A_f face area, delta_f centre-to-centre distance, or half a cell at a Dirichlet face), which
 /// is the product D G of the MAC divergence and gradient and is symmetric after the sign change.
 /// Solved by a PETSc KSP with prefix "ibm_pressure_": CG preconditioned by GAMG by default, relative
-/// tolerance 1e-8 on the unpreconditioned residual; every choice overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, ...).
+/// tolerance 1e-8 (the time stepper uses 1e-6, docs/ibm.md sec. solver choices) on the unpreconditioned residual; every choice overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, ...).
 /// All-Neumann problems carry the constant null space (the mean of f is removed).
 #include <petscksp.h>
 
@@ -34,7 +34,8 @@ struct PoissonSolveStats {
 
 class PressurePoisson {
  public:
-  PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries);
+  /// relative_tolerance: on the unpreconditioned residual relative to |b| (a -ibm_pressure_ksp_rtol option overrides it).
+  PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance = 1e-8);
   ~PressurePoisson();
   PressurePoisson(const PressurePoisson&) = delete;
   PressurePoisson& operator=(const PressurePoisson&) = delete;

@@ -12,7 +12,7 @@ namespace clumpflow::ibm {
 
 class Projection {
  public:
-  explicit Projection(const StaggeredLayout& layout);
+  explicit Projection(const StaggeredLayout& layout, double relative_tolerance = 1e-8);
   ~Projection();
   Projection(const Projection&) = delete;
   Projection& operator=(const Projection&) = delete;

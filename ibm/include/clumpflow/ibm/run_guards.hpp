@@ -20,7 +20,7 @@ class RunDiverged : public std::runtime_error {
 /// First non-finite face velocity on any rank, as "u at (x, y, z)"; nullopt when all are finite.
 [[nodiscard]] std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity);
 
-/// Largest |u_d| dt / h_d over the faces (collective).
+/// max |u| dt / min h over the grid (collective): an upper bound of the CFL number, one vector norm per step.
 [[nodiscard]] double max_cfl_number(const StaggeredLayout& layout, Vec velocity, double dt);
 
 }  // namespace clumpflow::ibm

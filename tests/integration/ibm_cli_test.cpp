@@ -1,0 +1,127 @@
+// `clumpflow ibm`: bad scenes and options are refused before anything is written; a short run writes a
+// consistent summary, force history and fields; a run that goes unstable stops at once and says why.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cli_runner.hpp"
+
+namespace clumpflow::test {
+namespace {
+
+// A sphere at Re = 20 on a coarse grid (h = d_V/6, domain +-2.5 d_V): seconds on one core.
+const char* kSmallScene =
+    "body:\n"
+    "  sphere: {diameter: 1}\n"
+    "flow: {reynolds: 20}\n"
+    "domain: {upstream: 2.5, downstream: 4, lateral: 2.5}\n"
+    "resolution: 6\n"
+    "end: {max_time: 1.0, check_interval: 0.25}\n";
+
+std::string fmt_dims(const nlohmann::json& cells) {
+  return "Dimensions=\"" + std::to_string(cells[2].get<int>()) + " " + std::to_string(cells[1].get<int>()) + " " + std::to_string(cells[0].get<int>()) + " 3\"";
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+TEST(IbmCli, UnknownSceneKeyIsRefusedWithItsLineAndNothingIsWritten) {
+  const auto dir = make_temp_directory("ibm_bad_key");
+  const auto scene = write_file(dir, "scene.yaml", std::string(kSmallScene) + "resolutoin: 8\n");
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("scene.yaml:7:1 (resolutoin): got 'resolutoin', expected one of the keys"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(IbmCli, BadValuesNameTheKeyAndTheExpectation) {
+  const auto dir = make_temp_directory("ibm_bad_value");
+  const auto scene = write_file(dir, "scene.yaml", "body: {sphere: {diameter: -1}}\nflow: {reynolds: 20}\n");
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("(body.sphere.diameter): got '-1', expected a number > 0"), std::string::npos) << result.err;
+  const auto two_bodies = write_file(dir, "two.yaml", "body: {sphere: {diameter: 1}, clump: x.txt}\nflow: {reynolds: 20}\n");
+  EXPECT_EQ(run_clumpflow("ibm " + two_bodies + " -o " + dir + "/out").exit_status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(IbmCli, ADomainTooSmallForTheBodyIsRefused) {
+  const auto dir = make_temp_directory("ibm_small_domain");
+  const auto scene = write_file(dir, "scene.yaml", "body: {sphere: {diameter: 1}}\nflow: {reynolds: 20}\ndomain: {upstream: 0.5}\n");
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("domain.upstream/downstream"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(IbmCli, AMisspeltPetscOptionIsRefused) {
+  const auto dir = make_temp_directory("ibm_bad_option");
+  const auto scene = write_file(dir, "scene.yaml", kSmallScene);
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out -ibm_pressure_ksp_rtoll 1e-3");
+  EXPECT_EQ(result.exit_status, 2);
+  EXPECT_NE(result.err.find("-ibm_pressure_ksp_rtoll: got '1e-3'"), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+}
+
+TEST(IbmCli, AShortRunWritesAConsistentSummaryHistoryAndFields) {
+  const auto dir = make_temp_directory("ibm_run");
+  const auto scene = write_file(dir, "scene.yaml", std::string(kSmallScene) + "output: {fields: true}\n");
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out --quiet -ibm_pressure_ksp_rtol 1e-7");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const auto summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["status"], "max_time_reached");
+  const auto steps = summary["run"]["steps"].get<int>();
+  // dt = CFL h / U = 0.4 / 6; t = 1 takes ceil(15) steps
+  EXPECT_EQ(steps, 15);
+  EXPECT_NEAR(summary["time_step"]["dt"].get<double>(), 0.4 / 6.0, 1e-15);
+  // the sphere's exposed surface is pi d_V^2 exactly (marker areas are exact), its shadow pi/4
+  EXPECT_NEAR(summary["body"]["exposed_surface_dv2"].get<double>(), M_PI, 1e-9);
+  EXPECT_NEAR(summary["body"]["projected_area_dv2"].get<double>(), M_PI / 4, 1e-9);
+  EXPECT_NEAR(summary["grid"]["blockage_ratio"].get<double>(), (M_PI / 4) / 25.0, 1e-9);
+  EXPECT_NE(summary["petsc_options"].get<std::string>().find("-ibm_pressure_ksp_rtol 1e-7"), std::string::npos);
+  // drag of the right sign and order (c_D of a sphere at Re = 20 is 2.7; a coarse, confined, young flow: 1..10),
+  // lift zero by symmetry up to the marker lattice's asymmetry (< 2 % of the drag at h = d_V/6)
+  const auto last = summary["results"]["last_step"];
+  EXPECT_GT(last["c_d"].get<double>(), 1.0);
+  EXPECT_LT(last["c_d"].get<double>(), 10.0);
+  EXPECT_LT(std::abs(last["c_l_y"].get<double>()), 0.02 * last["c_d"].get<double>());
+  EXPECT_LT(std::abs(last["c_l_z"].get<double>()), 0.02 * last["c_d"].get<double>());
+  // one history row per step, plus the header
+  std::ifstream history(dir + "/out/forces.csv");
+  int rows = 0;
+  for (std::string line; std::getline(history, line);) ++rows;
+  EXPECT_EQ(rows, steps + 1);
+  // fields: XDMF naming the HDF5 datasets with the grid's dimensions
+  const auto cells = summary["grid"]["cells_per_axis"];
+  const auto xdmf = read_text(dir + "/out/fields.xdmf");
+  EXPECT_NE(xdmf.find(fmt_dims(cells)), std::string::npos) << xdmf;
+  EXPECT_NE(xdmf.find("fields.h5:/velocity"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::file_size(dir + "/out/fields.h5") > 8u * 4u * cells[0].get<std::size_t>() * cells[1].get<std::size_t>() * cells[2].get<std::size_t>());
+}
+
+TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
+  // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
+  const auto dir = make_temp_directory("ibm_unstable");
+  const auto scene = write_file(dir, "scene.yaml", std::string(kSmallScene) + "time: {cfl: 1.0}\n");
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out --quiet");
+  EXPECT_EQ(result.exit_status, 1) << result.err;
+  const auto summary = nlohmann::json::parse(read_text(dir + "/out/summary.json"));
+  EXPECT_EQ(summary["status"], "diverged");
+  const auto message = summary["message"].get<std::string>();
+  EXPECT_NE(message.find("CFL number"), std::string::npos) << message;
+  const auto steps = summary["run"]["steps"].get<int>();
+  std::ifstream history(dir + "/out/forces.csv");
+  int rows = 0;
+  for (std::string line; std::getline(history, line);) ++rows;
+  EXPECT_EQ(rows, steps);  // header + every step before the failing one
+}
+
+}  // namespace
+}  // namespace clumpflow::test
