@@ -12,7 +12,8 @@ BodyGrid make_body_grid(const IbmScene& scene, const PlacedBody& body) {
   BodyGrid grid;
   grid.spacing = 1.0 / scene.resolution;
   const double h = grid.spacing;
-  const double margin = std::max(scene.domain.margin, 3.0 * h);
+  const double margin = std::max(scene.domain.margin, 4.0 * h);
+  grid.margin = margin;
   const auto& domain = scene.domain;
   const std::array<std::array<double, 2>, 3> ends = {{{-domain.upstream, domain.downstream},
                                                       {-domain.lateral, domain.lateral},

@@ -10,15 +10,16 @@ ForceHistory::ForceHistory(const std::filesystem::path& path, bool writer) {
   if (!writer) return;
   out_.open(path);
   if (!out_) throw std::runtime_error("cannot write " + path.string());
-  out_ << "step,time,c_d,c_l_y,c_l_z,c_t_x,c_t_y,c_t_z,max_marker_slip,poisson_iterations,velocity_iterations,step_seconds\n";
+  out_ << "step,time,c_d,c_l_y,c_l_z,c_t_x,c_t_y,c_t_z,c_d_cv,c_l_y_cv,c_l_z_cv,max_marker_slip,poisson_iterations,velocity_iterations,step_seconds\n";
   out_.flush();
 }
 
 void ForceHistory::write(const ForceRecord& r) {
   if (!out_.is_open()) return;
-  out_ << fmt::format("{},{:.6f},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.3e},{},{},{:.4f}\n", r.step, r.time, r.force_coefficients.x(),
-                      r.force_coefficients.y(), r.force_coefficients.z(), r.torque_coefficients.x(), r.torque_coefficients.y(),
-                      r.torque_coefficients.z(), r.max_marker_slip, r.pressure_iterations, r.velocity_iterations, r.step_seconds);
+  out_ << fmt::format("{},{:.6f},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.8e},{:.3e},{},{},{:.4f}\n", r.step, r.time,
+                      r.force_coefficients.x(), r.force_coefficients.y(), r.force_coefficients.z(), r.torque_coefficients.x(),
+                      r.torque_coefficients.y(), r.torque_coefficients.z(), r.control_volume_coefficients.x(), r.control_volume_coefficients.y(),
+                      r.control_volume_coefficients.z(), r.max_marker_slip, r.pressure_iterations, r.velocity_iterations, r.step_seconds);
   out_.flush();
 }
 

@@ -13,6 +13,7 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/ibm/body_grid.hpp"
+#include "clumpflow/ibm/control_volume_force.hpp"
 #include "clumpflow/ibm/convergence_monitor.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/field_output.hpp"
@@ -139,6 +140,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed));
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
   solver.set_body(&forcing);
+  const Eigen::Vector3d cv_offset = Eigen::Vector3d::Constant(grid.margin - 2.0 * grid.spacing);  // 2 h clear of kernels and box edge
+  ControlVolumeForce control_volume(layout, body.extent_low - cv_offset, body.extent_high + cv_offset, nu);
   refuse_unused_petsc_options();
 
   std::filesystem::create_directories(options.output_directory);
@@ -169,6 +172,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   long steps = 0, pressure_iterations = 0, velocity_iterations = 0;
   double next_check = scene.end.check_interval;
   std::array<double, 6> last{};
+  Eigen::Vector3d last_control_volume = Eigen::Vector3d::Zero();
   auto last_progress = std::chrono::steady_clock::now();
   const long max_steps = static_cast<long>(std::ceil(scene.end.max_time / dt - 1e-9));
 
@@ -184,6 +188,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       const Eigen::Vector3d cf = stats.forcing.body_force / dynamic_pressure_area;
       const Eigen::Vector3d ct = stats.forcing.body_torque / dynamic_pressure_area;  // on (1/2) U^2 (pi d_V^2/4) d_V
       last = {cf.x(), cf.y(), cf.z(), ct.x(), ct.y(), ct.z()};
+      last_control_volume = control_volume.force(solver.velocity(), solver.pressure(), dt) / dynamic_pressure_area;
 
       if (const auto where = locate_non_finite_velocity(layout, solver.velocity())) {
         throw RunDiverged(fmt::format("non-finite velocity at step {} (t = {:.4f}): {}", steps, solver.time(), *where));
@@ -201,7 +206,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
         throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}): lower time.cfl", cfl, kCflLimit, steps, solver.time()));
       }
       if (steps % scene.force_interval == 0) {
-        history.write({steps, solver.time(), cf, ct, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
+        history.write({steps, solver.time(), cf, ct, last_control_volume, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
       }
       monitors.add_step(solver.time(), last);
       if (solver.time() >= next_check - 1e-9 * dt) {
@@ -237,6 +242,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   Json results;
   for (std::size_t c = 0; c < 6; ++c) results[names[c]] = estimate_json(monitors.estimate(c));
   results["last_step"] = Json{{"c_d", last[0]}, {"c_l_y", last[1]}, {"c_l_z", last[2]}, {"c_t_x", last[3]}, {"c_t_y", last[4]}, {"c_t_z", last[5]}};
+  results["control_volume_last_step"] = Json{{"c_d", last_control_volume.x()}, {"c_l_y", last_control_volume.y()}, {"c_l_z", last_control_volume.z()},
+                                             {"relative_difference_c_d", last[0] != 0.0 ? (last_control_volume.x() - last[0]) / last[0] : 0.0}};
   Json summary{
       {"program", "clumpflow ibm"},
       {"version", options.version},

@@ -93,6 +93,9 @@ TEST(IbmCli, AShortRunWritesAConsistentSummaryHistoryAndFields) {
   EXPECT_LT(last["c_d"].get<double>(), 10.0);
   EXPECT_LT(std::abs(last["c_l_y"].get<double>()), 0.02 * last["c_d"].get<double>());
   EXPECT_LT(std::abs(last["c_l_z"].get<double>()), 0.02 * last["c_d"].get<double>());
+  // the control-volume momentum balance gives the same drag: both are second-order discretisations of one
+  // conservation law, so at h = d_V/6 they may differ by O((h/d_V)^2) ~ 3 %
+  EXPECT_LT(std::abs(summary["results"]["control_volume_last_step"]["relative_difference_c_d"].get<double>()), 0.03);
   // one history row per step, plus the header
   std::ifstream history(dir + "/out/forces.csv");
   int rows = 0;

@@ -12,6 +12,7 @@ struct ForceRecord {
   double time = 0.0;
   Eigen::Vector3d force_coefficients = Eigen::Vector3d::Zero();   ///< c_D, c_L,y, c_L,z
   Eigen::Vector3d torque_coefficients = Eigen::Vector3d::Zero();  ///< c_T,x, c_T,y, c_T,z
+  Eigen::Vector3d control_volume_coefficients = Eigen::Vector3d::Zero();  ///< c_D, c_L,y, c_L,z from the momentum balance
   double max_marker_slip = 0.0;
   long pressure_iterations = 0;
   long velocity_iterations = 0;
