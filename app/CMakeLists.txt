@@ -6,6 +6,7 @@ add_executable(clumpflow
   commands/clump_make_command.cpp
   commands/drag_command.cpp
   commands/ibm_command.cpp
+  commands/study_aoa_sweep_command.cpp
 )
 target_include_directories(clumpflow PRIVATE .)
 target_link_libraries(clumpflow PRIVATE clumpflow::options clumpflow::geometry clumpflow::drag_report clumpflow::ibm CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)

@@ -24,4 +24,7 @@ Command register_drag(CLI::App& app);
 /// `clumpflow ibm SCENE.yaml [-o DIR] [PETSc options]`
 Command register_ibm(CLI::App& app);
 
+/// `clumpflow study aoa-sweep STUDY.yaml [-o DIR] [PETSc options]`
+Command register_study_aoa_sweep(CLI::App& study);
+
 }  // namespace clumpflow::app

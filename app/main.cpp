@@ -18,11 +18,15 @@ int main(int argc, char** argv) {
   auto* clump = app.add_subcommand("clump", "Inspect or generate clump files");
   clump->require_subcommand(1);
 
+  auto* study = app.add_subcommand("study", "Run a study: many runs gathered into one table");
+  study->require_subcommand(1);
+
   const std::vector<app::Command> commands = {
       app::register_clump_info(*clump),
       app::register_clump_make(*clump),
       app::register_drag(app),
       app::register_ibm(app),
+      app::register_study_aoa_sweep(*study),
   };
 
   try {

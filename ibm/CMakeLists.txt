@@ -20,6 +20,8 @@ add_library(clumpflow_ibm
   src/ibm_run.cpp
   src/field_output.cpp
   src/control_volume_force.cpp
+  src/aoa_sweep.cpp
+  src/aoa_table.cpp
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)

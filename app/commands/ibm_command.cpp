@@ -1,6 +1,5 @@
 // `clumpflow ibm SCENE.yaml [-o DIR] [--quiet] [PETSc options]`: the resolved drag of a fixed body.
 #include <fmt/format.h>
-#include <petscsys.h>
 
 #include <memory>
 
@@ -8,6 +7,7 @@
 #include "clumpflow/ibm/ibm_run.hpp"
 #include "clumpflow/ibm/ibm_scene.hpp"
 #include "commands.hpp"
+#include "petsc_session.hpp"
 
 namespace clumpflow::app {
 namespace {
@@ -16,27 +16,6 @@ struct IbmCommandOptions {
   std::string scene;
   std::string output;
   bool quiet = false;
-};
-
-/// PETSc (and MPI) for the length of one command; the extra command-line words become PETSc options.
-class PetscSession {
- public:
-  explicit PetscSession(const std::vector<std::string>& petsc_arguments) {
-    words_.push_back("clumpflow");
-    for (const auto& word : petsc_arguments) words_.push_back(word);
-    for (auto& word : words_) pointers_.push_back(word.data());
-    pointers_.push_back(nullptr);
-    int argc = static_cast<int>(words_.size());
-    char** argv = pointers_.data();
-    if (PetscInitialize(&argc, &argv, nullptr, nullptr) != 0) throw std::runtime_error("PETSc failed to initialise");
-  }
-  ~PetscSession() { PetscFinalize(); }
-  PetscSession(const PetscSession&) = delete;
-  PetscSession& operator=(const PetscSession&) = delete;
-
- private:
-  std::vector<std::string> words_;
-  std::vector<char*> pointers_;
 };
 
 std::filesystem::path default_output(const std::filesystem::path& scene) {

@@ -115,12 +115,12 @@ void read_output(const SceneNode& node, IbmScene& scene) {
 
 }  // namespace
 
-IbmScene read_ibm_scene(const SceneNode& root) {
+IbmScene read_ibm_scene(const SceneNode& root, bool require_flow) {
   root.allow_only({"body", "flow", "domain", "resolution", "time", "end", "forcing", "output"});
   IbmScene scene;
   scene.source = root.source();
   scene.body = read_body(root.required("body"));
-  read_flow(root.required("flow"), scene);
+  if (require_flow || root.has("flow")) read_flow(root.required("flow"), scene);
   if (const auto domain = root.optional("domain")) read_domain(*domain, scene.domain);
   if (const auto resolution = root.optional("resolution")) scene.resolution = resolution->as_number_in(2.0, 256.0);
   if (const auto time = root.optional("time")) {

@@ -55,6 +55,7 @@ struct IbmScene {
 };
 
 /// Reads and checks a scene; throws InputError naming file, line, key, value and expectation.
-[[nodiscard]] IbmScene read_ibm_scene(const SceneNode& root);
+/// With require_flow = false the `flow` block may be absent (a sweep supplies Re and the angle).
+[[nodiscard]] IbmScene read_ibm_scene(const SceneNode& root, bool require_flow = true);
 
 }  // namespace clumpflow::ibm
