@@ -10,10 +10,23 @@ DirectForcing::DirectForcing(const StaggeredLayout& layout, const std::vector<ge
                              const Eigen::Vector3d& torque_origin)
     : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin) {}
 
+void DirectForcing::add_carried_force(Vec rhs, double dt) const {
+  if (carried_.empty()) return;
+  std::vector<Eigen::Vector3d> increments(carried_.size());
+  for (std::size_t l = 0; l < carried_.size(); ++l) increments[l] = carried_[l] * dt;
+  transfer_.spread(increments, rhs);
+}
+
 ForcingResult DirectForcing::apply(Vec velocity, double dt) {
   const auto& markers = transfer_.local_markers();
   const double h = transfer_.spacing();
   ForcingResult result;
+  carried_.resize(markers.size(), Eigen::Vector3d::Zero());
+  for (std::size_t l = 0; l < markers.size(); ++l) {  // the carried force already acted through the viscous solve
+    const Eigen::Vector3d impulse = carried_[l] * markers[l].area * h;
+    result.body_force -= impulse;
+    result.body_torque -= (markers[l].position - torque_origin_).cross(impulse);
+  }
   for (int iteration = 0; iteration < iterations_; ++iteration) {
     transfer_.interpolate(velocity, velocities_);
     forces_.resize(markers.size());
@@ -22,6 +35,7 @@ ForcingResult DirectForcing::apply(Vec velocity, double dt) {
       const Eigen::Vector3d impulse = forces_[l] * markers[l].area * h;  // F_l dV_l
       result.body_force -= impulse;
       result.body_torque -= (markers[l].position - torque_origin_).cross(impulse);
+      carried_[l] += forces_[l];
     }
     // u += dt S(F): spread dt F as the increment
     for (auto& f : forces_) f *= dt;

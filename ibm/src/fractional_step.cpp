@@ -58,6 +58,7 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
   projection_.operators().gradient(pressure_, pressure_gradient_);
   CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
+  if (forcing_) forcing_->add_carried_force(rhs_, dt_);                    // + dt S F (last step's body forcing)
   set_boundary_rows(rhs_);
   CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
   balance_outflow(velocity_);

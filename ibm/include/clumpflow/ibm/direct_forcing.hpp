@@ -6,6 +6,10 @@
 /// markers' kernels are iterated out. The force the fluid exerts on the body is minus the sum of the
 /// marker forces, F_body = -sum_l F_l dV_l (per unit density; the fluid inside a fixed body does not
 /// accelerate, so no internal-momentum term is needed).
+/// The force of the previous step is carried into the implicit viscous solve (spread into its right-hand side,
+/// `add_carried_force`), and the iterations above only correct it: with Crank-Nicolson viscosity the velocity
+/// diffuses sqrt(nu dt) per step, which at nu dt/h^2 >> 1 (Re ~ 0.1) would otherwise push the flow through the
+/// markers between forcing passes (measured: c_D 70 instead of ~240 at Re = 0.1, nu dt/h^2 = 32).
 #include <Eigen/Core>
 
 #include <vector>
@@ -25,7 +29,11 @@ class DirectForcing {
   DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
                 const Eigen::Vector3d& torque_origin);
 
-  /// Forces `velocity` towards zero at the markers (dt: the time step); sums are over all ranks.
+  /// rhs += dt S(F_carried): the last step's marker forces, for the viscous solve of this step.
+  void add_carried_force(Vec rhs, double dt) const;
+
+  /// Forces `velocity` towards zero at the markers (dt: the time step); the result's force and torque include the
+  /// carried force, which becomes the total applied in this step. Sums are over all ranks.
   ForcingResult apply(Vec velocity, double dt);
 
   [[nodiscard]] const MarkerTransfer& transfer() const { return transfer_; }
@@ -36,6 +44,7 @@ class DirectForcing {
   int iterations_;
   Eigen::Vector3d torque_origin_;
   std::vector<Eigen::Vector3d> velocities_, forces_;
+  std::vector<Eigen::Vector3d> carried_;  ///< marker force densities applied so far (carried to the next step)
 };
 
 }  // namespace clumpflow::ibm
