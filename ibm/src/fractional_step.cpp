@@ -1,5 +1,7 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 
+#include <algorithm>
+
 #include "clumpflow/ibm/momentum_operators.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
@@ -11,6 +13,13 @@ namespace {
 // PetIBM sphere grid, 1e-5 instead of 1e-8 for the pressure changes c_D by < 1e-6 relative (docs/ibm.md).
 constexpr double kPoissonTolerance = 1e-6;
 constexpr double kViscousTolerance = 1e-8;
+
+double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
+  double smallest = layout.cell_width(0, 0);
+  for (int d = 0; d < 3; ++d)
+    for (PetscInt c = 0; c < layout.cells(d); ++c) smallest = std::min(smallest, layout.cell_width(d, c));
+  return nu * dt / (smallest * smallest);
+}
 }  // namespace
 
 FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
@@ -25,7 +34,9 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
   CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, kViscousTolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
   PC velocity_pc = nullptr;
   CLUMPFLOW_PETSC(KSPGetPC(velocity_ksp_, &velocity_pc));
-  CLUMPFLOW_PETSC(PCSetType(velocity_pc, PCJACOBI));  // I - (dt nu/2) L is diagonally dominant: Jacobi beats ILU per step
+  // I - (dt nu/2) L is diagonally dominant while nu dt/h^2 <~ 1: Jacobi (5 iterations at Re 100, h = D/16); at low Re it
+  // becomes Poisson-like (80 Jacobi iterations at nu dt/h^2 = 32) and algebraic multigrid wins
+  CLUMPFLOW_PETSC(PCSetType(velocity_pc, viscous_number(layout_, viscosity_, dt_) > 1.0 ? PCGAMG : PCJACOBI));
   CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(velocity_ksp_, PETSC_TRUE));
   CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetUp(velocity_ksp_));  // reads every -ibm_velocity_ option now

@@ -3,7 +3,14 @@ clumpflow_add_gtest(drag_validation_tests validation
   SOURCES sphere_drag_curve_validation.cpp
   LIBS clumpflow::drag)
 
-# The resolved sphere drag runs on two MPI ranks (tens of minutes on this machine kind).
-clumpflow_add_mpi_gtest(ibm_validation_tests ibm_sphere_drag_re20 validation 2 5400
-  SOURCES sphere_ib_drag_validation.cpp
-  LIBS clumpflow::ibm)
+# Resolved-solver studies run with --check: each exits 1 when its headline number misses the reference.
+# Sphere c_D at Re 20 and 100 over D/h = 8, 12, 16 and two domains, Richardson-extrapolated (about an hour on 2 cores).
+add_test(NAME ibm_sphere_error_vs_time
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/sphere_error_vs_time/run.py --check
+          --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/sphere_error_vs_time)
+set_tests_properties(ibm_sphere_error_vs_time PROPERTIES LABELS validation TIMEOUT 10800)
+# Sphere (Oseen) and prolate spheroid (exact Stokes resistance) at Re = 0.1, two domain sizes (about 15 minutes).
+add_test(NAME ibm_stokes_spheroid
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/stokes_spheroid/run.py --check
+          --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/stokes_spheroid)
+set_tests_properties(ibm_stokes_spheroid PROPERTIES LABELS validation TIMEOUT 5400)

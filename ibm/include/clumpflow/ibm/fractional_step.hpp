@@ -9,7 +9,7 @@
 /// Boundary faces take their new values before the solve (inflow U, walls 0, outflow by the first-order
 /// upwind convective update u_b -= U dt (u_b - u_b-1)/dx); the outflow is then shifted uniformly so the
 /// box's net flux is zero, which the all-Neumann projection needs.
-/// The viscous system is solved by a KSP with prefix "ibm_velocity_" (GMRES + Jacobi by default, relative
+/// The viscous system is solved by a KSP with prefix "ibm_velocity_" (GMRES + Jacobi, or GAMG when nu dt/h^2 > 1; relative
 /// tolerance 1e-8), the pressure by "ibm_pressure_" (CG + GAMG, relative tolerance 1e-6; projection.hpp).
 /// One PETSc log stage per stage.
 

@@ -1,0 +1,41 @@
+"""Shared pieces of the resolved-run studies: write a scene, run `clumpflow ibm` under mpiexec unless the case
+finished before (so a killed study resumes), and read its summary."""
+import json
+import os
+import subprocess
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_BINARY = os.path.join(ROOT, "build", "clumpflow")
+
+
+def finished_summary(folder):
+    """The summary.json of a case that converged or ran to max_time, else None."""
+    try:
+        with open(os.path.join(folder, "summary.json")) as f:
+            summary = json.load(f)
+        return summary if summary["status"] in ("converged", "max_time_reached") else None
+    except (OSError, ValueError, KeyError):
+        return None
+
+
+def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_options=(), run=True):
+    """Runs one case into output/name (scene written to output/name.yaml) unless it finished; returns its summary or None."""
+    folder = os.path.join(output, name)
+    summary = finished_summary(folder)
+    if summary is None and run:
+        os.makedirs(output, exist_ok=True)
+        scene = os.path.join(output, name + ".yaml")
+        with open(scene, "w") as f:
+            f.write(scene_text)
+        command = ["mpiexec", "-n", str(ranks)]
+        if os.geteuid() == 0:
+            command.append("--allow-run-as-root")
+        command += [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
+        print("running", name, flush=True)
+        subprocess.run(command, check=False)
+        summary = finished_summary(folder)
+    return summary
+
+
+def domain_block(upstream, downstream, lateral, stretch_ratio):
+    return f"domain: {{upstream: {upstream}, downstream: {downstream}, lateral: {lateral}, stretch_ratio: {stretch_ratio}}}\n"

@@ -1,0 +1,144 @@
+#!/usr/bin/python3
+"""Sphere drag error against run time (issue 3): runs `clumpflow ibm` for every (Re, resolution, domain) of
+study.json (finished cases are skipped, so a killed study resumes), then tabulates c_D, its error against the
+reference, cells, steps, wall time, seconds per step per million cells and Poisson iterations; a generalised
+Richardson extrapolation over the resolutions of each (Re, domain); and plots error against wall time.
+--check exits 1 when the headline numbers miss the issue's targets."""
+import argparse
+import csv
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
+from ibm_cases import DEFAULT_BINARY, ROOT, domain_block, run_case  # noqa: E402
+
+
+def scene_text(study, re, resolution, domain):
+    d = study["domains"][domain]
+    e = study["end"]
+    return (
+        "body:\n  sphere: {diameter: 1}\n"
+        f"flow: {{reynolds: {re}}}\n"
+        + domain_block(d["upstream"], d["downstream"], d["lateral"], study["stretch_ratio"]) +
+        f"resolution: {resolution}\n"
+        f"time: {{cfl: {study['cfl']}}}\n"
+        f"end: {{mode: {e['mode']}, max_time: {e['max_time']}, tolerance: {e['tolerance']}, check_interval: {e['check_interval']}}}\n"
+    )
+
+
+def richardson(points):
+    """c(h) = c_inf + C h^p through three (h, c) points: p by bisection on the ratio of differences."""
+    (h1, c1), (h2, c2), (h3, c3) = sorted(points)  # h1 finest
+    if c2 == c1 or c3 == c2:
+        return None
+    target = (c3 - c2) / (c2 - c1)
+    f = lambda p: (h3 ** p - h2 ** p) / (h2 ** p - h1 ** p) - target
+    low, high = 0.2, 6.0
+    if f(low) * f(high) > 0:
+        return None
+    for _ in range(200):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if f(low) * f(mid) > 0 else (low, mid)
+    p = 0.5 * (low + high)
+    constant = (c2 - c1) / (h2 ** p - h1 ** p)
+    return {"order": p, "extrapolated": c1 - constant * h1 ** p}
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--binary", default=DEFAULT_BINARY)
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere_error_vs_time"))
+    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
+    parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
+    args = parser.parse_args()
+    with open(os.path.join(HERE, "study.json")) as f:
+        study = json.load(f)
+    os.makedirs(args.output, exist_ok=True)
+    rows = []
+    for re_text, reference in study["reynolds"].items():
+        for domain in study["domains"]:
+            for resolution in study["resolutions"]:
+                name = f"re{re_text}_{domain}_h{resolution}"
+                s = run_case(args.output, name, scene_text(study, float(re_text), resolution, domain), args.binary, args.ranks,
+                             run=not args.only_report)
+                if s is None:
+                    continue
+                cd = s["results"]["c_d"]["value"]
+                rows.append({
+                    "re": float(re_text), "domain": domain, "resolution": resolution, "cells": s["grid"]["cells"],
+                    "blockage": s["grid"]["blockage_ratio"], "status": s["status"], "steps": s["run"]["steps"],
+                    "simulated_time": s["run"]["simulated_time"], "ranks": s["run"]["ranks"],
+                    "wall_seconds": s["run"]["wall_seconds"], "seconds_per_step": s["run"]["seconds_per_step_median"],
+                    "seconds_per_step_per_mcell": s["run"]["seconds_per_step_per_million_cells"],
+                    "poisson_iterations": s["run"]["poisson_iterations_per_step"], "c_d": cd,
+                    "c_d_uncertainty": s["results"]["c_d"]["uncertainty"],
+                    "c_d_control_volume": s["results"]["control_volume_last_step"]["c_d"],
+                    "reference": reference, "error": cd / reference - 1.0,
+                })
+    with open(os.path.join(args.output, "results.csv"), "w", newline="") as f:
+        if rows:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            writer.writeheader()
+            writer.writerows(rows)
+    print(f"{'Re':>5} {'domain':>8} {'d/h':>4} {'cells':>8} {'steps':>6} {'wall s':>8} {'s/step/Mcell':>12} {'its':>5} {'c_D':>8} {'error':>8}")
+    for r in rows:
+        print(f"{r['re']:5g} {r['domain']:>8} {r['resolution']:4d} {r['cells']:8d} {r['steps']:6d} {r['wall_seconds']:8.0f} "
+              f"{r['seconds_per_step_per_mcell']:12.2f} {r['poisson_iterations']:5.1f} {r['c_d']:8.4f} {100 * r['error']:+7.2f}%")
+    extrapolations = []
+    for re_text, reference in study["reynolds"].items():
+        for domain in study["domains"]:
+            points = [(1.0 / r["resolution"], r["c_d"]) for r in rows if r["re"] == float(re_text) and r["domain"] == domain]
+            if len(points) >= 3:
+                result = richardson(points[-3:])
+                if result:
+                    result.update({"re": float(re_text), "domain": domain, "error": result["extrapolated"] / reference - 1.0})
+                    extrapolations.append(result)
+                    print(f"Richardson Re {re_text} {domain}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), observed order {result['order']:.2f}")
+    with open(os.path.join(args.output, "richardson.json"), "w") as f:
+        json.dump(extrapolations, f, indent=2)
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        figure, axis = plt.subplots(figsize=(6.5, 4.5))
+        for re_text in study["reynolds"]:
+            for domain, marker in zip(study["domains"], "os^v"):
+                chosen = [r for r in rows if r["re"] == float(re_text) and r["domain"] == domain]
+                if chosen:
+                    axis.loglog([r["wall_seconds"] for r in chosen], [max(abs(r["error"]), 1e-4) * 100 for r in chosen], marker + "-",
+                                label=f"Re {re_text}, {domain}")
+                    for r in chosen:
+                        axis.annotate(f"D/h={r['resolution']}", (r["wall_seconds"], max(abs(r["error"]), 1e-4) * 100), fontsize=7)
+        axis.set_xlabel(f"wall time (s, {args.ranks} ranks)")
+        axis.set_ylabel("|c_D error| (%)")
+        axis.set_title("Resolved sphere drag: error against run time")
+        axis.grid(True, which="both", alpha=0.3)
+        axis.legend(fontsize=8)
+        figure.tight_layout()
+        figure.savefig(os.path.join(args.output, "error_vs_time.png"), dpi=120)
+        print("plot:", os.path.join(args.output, "error_vs_time.png"))
+    except ImportError:
+        print("matplotlib missing: no plot (apt-get install python3-matplotlib)")
+    if args.check:
+        c = study["check"]
+        failures = []
+        for r in rows:
+            if r["resolution"] == c["resolution"] and r["domain"] == c["domain"] and abs(r["error"]) > c["max_error"]:
+                failures.append(f"Re {r['re']:g} D/h {r['resolution']}: error {100 * r['error']:+.2f}% > {100 * c['max_error']:.0f}%")
+        for e in extrapolations:
+            if e["domain"] == c["domain"] and abs(e["error"]) > c["max_richardson_error"]:
+                failures.append(f"Re {e['re']:g} Richardson: error {100 * e['error']:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
+        expected = len(study["reynolds"]) * len(study["domains"]) * len(study["resolutions"])
+        if len(rows) < expected:
+            failures.append(f"only {len(rows)} of {expected} cases finished")
+        for failure in failures:
+            print("CHECK FAILED:", failure)
+        return 1 if failures else 0
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
