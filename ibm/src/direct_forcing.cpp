@@ -8,10 +8,11 @@ namespace clumpflow::ibm {
 
 DirectForcing::DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
                              const Eigen::Vector3d& torque_origin)
-    : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin) {}
+    : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin),
+      carried_(transfer_.local_markers().size(), Eigen::Vector3d::Zero()) {}
 
 void DirectForcing::add_carried_force(Vec rhs, double dt) const {
-  if (carried_.empty()) return;
+  // collective even where this rank holds no markers (spread scatters ghost contributions to their owners)
   std::vector<Eigen::Vector3d> increments(carried_.size());
   for (std::size_t l = 0; l < carried_.size(); ++l) increments[l] = carried_[l] * dt;
   transfer_.spread(increments, rhs);
@@ -21,7 +22,6 @@ ForcingResult DirectForcing::apply(Vec velocity, double dt) {
   const auto& markers = transfer_.local_markers();
   const double h = transfer_.spacing();
   ForcingResult result;
-  carried_.resize(markers.size(), Eigen::Vector3d::Zero());
   for (std::size_t l = 0; l < markers.size(); ++l) {  // the carried force already acted through the viscous solve
     const Eigen::Vector3d impulse = carried_[l] * markers[l].area * h;
     result.body_force -= impulse;

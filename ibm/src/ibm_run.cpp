@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -240,7 +241,14 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   const double per_step = median(step_seconds);
   const char* names[6] = {"c_d", "c_l_y", "c_l_z", "c_t_x", "c_t_y", "c_t_z"};
   Json results;
-  for (std::size_t c = 0; c < 6; ++c) results[names[c]] = estimate_json(monitors.estimate(c));
+  for (std::size_t c = 0; c < 6; ++c) {
+    auto estimate = monitors.estimate(c);
+    if (estimate.samples == 0) {  // ended before the first check: the last step's value, uncertainty unknown
+      estimate.value = last[c];
+      estimate.uncertainty = std::numeric_limits<double>::infinity();
+    }
+    results[names[c]] = estimate_json(estimate);
+  }
   results["last_step"] = Json{{"c_d", last[0]}, {"c_l_y", last[1]}, {"c_l_z", last[2]}, {"c_t_x", last[3]}, {"c_t_y", last[4]}, {"c_t_z", last[5]}};
   results["control_volume_last_step"] = Json{{"c_d", last_control_volume.x()}, {"c_l_y", last_control_volume.y()}, {"c_l_z", last_control_volume.z()},
                                              {"relative_difference_c_d", last[0] != 0.0 ? (last_control_volume.x() - last[0]) / last[0] : 0.0}};
@@ -281,8 +289,9 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   };
   if (root) {
     write_text_atomically(options.output_directory / "summary.json", summary.dump(2) + "\n");
-    std::fprintf(stderr, "clumpflow ibm: %s; c_D = %.5f +- %.2g after %ld steps, %.1f s (%.3f s/step)\n", message.c_str(),
-                 monitors.estimate(0).value, monitors.estimate(0).uncertainty, steps, wall, per_step);
+    const auto& c_d = results["c_d"];
+    std::fprintf(stderr, "clumpflow ibm: %s; c_D = %.5f +- %.2g after %ld steps, %.1f s (%.3f s/step)\n", message.c_str(), c_d["value"].get<double>(),
+                 c_d["uncertainty"].is_number() ? c_d["uncertainty"].get<double>() : std::numeric_limits<double>::infinity(), steps, wall, per_step);
   }
   return status;
 }
