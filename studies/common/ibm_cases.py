@@ -39,3 +39,12 @@ def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_opt
 
 def domain_block(upstream, downstream, lateral, stretch_ratio):
     return f"domain: {{upstream: {upstream}, downstream: {downstream}, lateral: {lateral}, stretch_ratio: {stretch_ratio}}}\n"
+
+
+def check_status(failures, finished, expected):
+    """--check outcome: prints each failure (and missing cases) and returns the exit status (1 if any)."""
+    if finished < expected:
+        failures = failures + [f"only {finished} of {expected} cases finished"]
+    for failure in failures:
+        print("CHECK FAILED:", failure)
+    return 1 if failures else 0

@@ -12,7 +12,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
-from ibm_cases import DEFAULT_BINARY, ROOT, domain_block, run_case  # noqa: E402
+from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
 
 
 def scene_text(study, re, resolution, domain):
@@ -133,12 +133,7 @@ def main():
         for e in extrapolations:
             if e["domain"] == c["domain"] and abs(e["error"]) > c["max_richardson_error"]:
                 failures.append(f"Re {e['re']:g} Richardson: error {100 * e['error']:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
-        expected = len(study["reynolds"]) * len(study["domains"]) * len(study["resolutions"])
-        if len(rows) < expected:
-            failures.append(f"only {len(rows)} of {expected} cases finished")
-        for failure in failures:
-            print("CHECK FAILED:", failure)
-        return 1 if failures else 0
+        return check_status(failures, len(rows), len(study["reynolds"]) * len(study["domains"]) * len(study["resolutions"]))
     return 0
 
 

@@ -14,7 +14,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
-from ibm_cases import DEFAULT_BINARY, ROOT, domain_block, run_case  # noqa: E402
+from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
 
 REYNOLDS = 0.1
 ASPECT = 2.0  # polar / equatorial semi-axis
@@ -93,12 +93,7 @@ def main():
             if abs(error) > args.tolerance:
                 failures.append(f"spheroid {angle} deg {100 * error:+.2f}%")
     if args.check:
-        expected = len(CASES) * len(widths)
-        if len(results) < expected:
-            failures.append(f"only {len(results)} of {expected} cases finished")
-        for failure in failures:
-            print("CHECK FAILED:", failure)
-        return 1 if failures else 0
+        return check_status(failures, len(results), len(CASES) * len(widths))
     return 0
 
 
