@@ -109,6 +109,25 @@ TEST(IbmCli, AShortRunWritesAConsistentSummaryHistoryAndFields) {
   EXPECT_TRUE(std::filesystem::file_size(dir + "/out/fields.h5") > 8u * 4u * cells[0].get<std::size_t>() * cells[1].get<std::size_t>() * cells[2].get<std::size_t>());
 }
 
+TEST(IbmCli, AMeshSphereDragsLikeTheAnalyticSphere) {
+  // the 320-triangle icosphere has the sphere's d_V by construction of the run (it scales by d_V): on the same grid
+  // its drag must match the analytic sphere's up to the facets (its surface is 1.0 % above a sphere's, which
+  // changes the skin friction by about that) and the different marker layouts: 3 % is asserted
+  const auto dir = make_temp_directory("ibm_mesh");
+  const auto sphere = write_file(dir, "sphere.yaml", kSmallScene);
+  std::string mesh_scene = kSmallScene;
+  mesh_scene.replace(mesh_scene.find("sphere: {diameter: 1}"), 21, "mesh: " + source_path("studies/clumps/icosphere.stl"));
+  const auto mesh = write_file(dir, "mesh.yaml", mesh_scene);
+  ASSERT_EQ(run_clumpflow("ibm " + sphere + " -o " + dir + "/sphere --quiet").exit_status, 0);
+  const auto result = run_clumpflow("ibm " + mesh + " -o " + dir + "/mesh --quiet");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const auto c_sphere = nlohmann::json::parse(read_text(dir + "/sphere/summary.json"))["results"]["last_step"]["c_d"].get<double>();
+  const auto mesh_summary = nlohmann::json::parse(read_text(dir + "/mesh/summary.json"));
+  const auto c_mesh = mesh_summary["results"]["last_step"]["c_d"].get<double>();
+  EXPECT_NEAR(c_mesh / c_sphere, 1.0, 0.03) << c_mesh << " vs " << c_sphere;
+  EXPECT_NEAR(mesh_summary["body"]["projected_area_dv2"].get<double>(), M_PI / 4, 0.02 * M_PI / 4);
+}
+
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
   const auto dir = make_temp_directory("ibm_unstable");
