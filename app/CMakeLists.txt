@@ -5,9 +5,10 @@ add_executable(clumpflow
   commands/clump_info_command.cpp
   commands/clump_make_command.cpp
   commands/drag_command.cpp
+  commands/dem_command.cpp
 )
 target_include_directories(clumpflow PRIVATE .)
-target_link_libraries(clumpflow PRIVATE clumpflow::options clumpflow::geometry clumpflow::drag_report CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(clumpflow PRIVATE clumpflow::options clumpflow::geometry clumpflow::drag_report clumpflow::dem_run CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(clumpflow PRIVATE
   CLUMPFLOW_VERSION="${PROJECT_VERSION}"
   CLUMPFLOW_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

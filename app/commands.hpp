@@ -21,4 +21,7 @@ Command register_clump_make(CLI::App& clump);
 /// `clumpflow drag FILE --re RE (--angle DEG | --dir X,Y,Z) ...` and its sweep form
 Command register_drag(CLI::App& app);
 
+/// `clumpflow dem SCENE.yaml [-o DIR] [--resume | --overwrite]`
+Command register_dem(CLI::App& app);
+
 }  // namespace clumpflow::app

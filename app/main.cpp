@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
       app::register_clump_info(*clump),
       app::register_clump_make(*clump),
       app::register_drag(app),
+      app::register_dem(app),
   };
 
   try {

@@ -1,3 +1,5 @@
-# dem/ holds two targets: the geometry of spheres and clumps, and the DEM engine.
+# dem/ holds the geometry of spheres and clumps, the DEM engine, scene reading (scene/) and running a scene (run/).
 add_subdirectory(geometry)
 add_subdirectory(engine)
+add_subdirectory(scene)
+add_subdirectory(run)

@@ -10,6 +10,7 @@ add_library(clumpflow_dem_engine
   src/rigid_body.cpp
   src/time_step.cpp
   src/engine.cpp
+  src/engine_state.cpp
   src/insertion.cpp
 )
 add_library(clumpflow::dem_engine ALIAS clumpflow_dem_engine)

@@ -94,6 +94,9 @@ void NeighbourList::build(std::span<const Eigen::Vector3d> positions, std::span<
       }
     }
   }
+  // Canonical order: forces are summed in list order, so sorting makes them independent of the cell grid and of
+  // when the list was built (a restart that rebuilds the list continues bit for bit; docs/dem.md sec. 5).
+  std::sort(pairs_.begin(), pairs_.end());
 }
 
 bool NeighbourList::needs_rebuild(std::span<const Eigen::Vector3d> positions) const {

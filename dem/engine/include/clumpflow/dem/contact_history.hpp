@@ -6,7 +6,10 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace clumpflow::dem {
 
@@ -63,6 +66,22 @@ class ContactHistoryStore {
   }
   /// Number of contacts of the last completed pass.
   [[nodiscard]] std::size_t size() const { return previous_.size(); }
+
+  using Entry = std::pair<ContactKey, ContactHistory>;
+  /// The contacts of the last completed pass, sorted by key (checkpoints; the order is reproducible).
+  [[nodiscard]] std::vector<Entry> sorted_entries() const {
+    std::vector<Entry> entries(previous_.begin(), previous_.end());
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+      return a.first.first != b.first.first ? a.first.first < b.first.first : a.first.second < b.first.second;
+    });
+    return entries;
+  }
+  /// Replaces the carried contacts by `entries` (restart from a checkpoint, between passes).
+  void restore(const std::vector<Entry>& entries) {
+    previous_.clear();
+    current_.clear();
+    for (const auto& [key, history] : entries) previous_[key] = history;
+  }
 
  private:
   std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> previous_;

@@ -23,6 +23,7 @@
 #include "clumpflow/dem/clump_template.hpp"
 #include "clumpflow/dem/contact_history.hpp"
 #include "clumpflow/dem/contact_model.hpp"
+#include "clumpflow/dem/engine_state.hpp"
 #include "clumpflow/dem/material.hpp"
 #include "clumpflow/dem/neighbour_list.hpp"
 #include "clumpflow/dem/particles.hpp"
@@ -119,6 +120,12 @@ class Engine {
 
   /// Time-step report against the templates and walls present, at impact velocity v (m/s).
   [[nodiscard]] TimeStepReport time_step_report(double impact_velocity) const;
+
+  /// The whole dynamic state, for a checkpoint (engine_state.hpp). Taken between steps.
+  [[nodiscard]] EngineState export_state() const;
+  /// Replaces the dynamic state by one exported from an engine with the same materials, settings, templates
+  /// and walls; the next step() continues bit for bit. Throws InputError for an inconsistent state.
+  void restore_state(const EngineState& state);
 
  private:
   // Stages of step(), in order.

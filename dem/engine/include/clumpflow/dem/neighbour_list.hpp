@@ -29,6 +29,7 @@ class NeighbourList {
   /// True if the sphere count changed or some sphere moved more than skin/2 since the last build.
   [[nodiscard]] bool needs_rebuild(std::span<const Eigen::Vector3d> positions) const;
 
+  /// Sorted by (first, second): the force loop's order does not depend on the cells or the build time.
   [[nodiscard]] const std::vector<Pair>& pairs() const { return pairs_; }
   [[nodiscard]] double skin() const { return skin_; }
   [[nodiscard]] std::size_t build_count() const { return build_count_; }

@@ -1,0 +1,39 @@
+// `clumpflow dem SCENE.yaml [-o DIR] [--resume | --overwrite]`: runs a DEM scene (docs/dem_scene.md, docs/cli.md).
+#include <iostream>
+#include <memory>
+
+#include "clumpflow/dem_run/run.hpp"
+#include "commands.hpp"
+
+namespace clumpflow::app {
+
+Command register_dem(CLI::App& app) {
+  struct Options {
+    std::string scene;
+    std::string output;
+    bool resume = false;
+    bool overwrite = false;
+    double progress_interval = 2.0;
+  };
+  auto options = std::make_shared<Options>();
+  auto* command = app.add_subcommand("dem", "Run a DEM scene: snapshots (HDF5 + XDMF), checkpoints, summary.json");
+  command->add_option("scene", options->scene, "Scene file (YAML; docs/dem_scene.md)")->required();
+  command->add_option("-o,--output", options->output, "Output directory (default: <scene folder>/<scene name>_output)");
+  command->add_flag("--resume", options->resume, "Continue from checkpoint.h5 in the output directory");
+  command->add_flag("--overwrite", options->overwrite, "Replace a previous run in the output directory");
+  command->add_option("--progress-interval", options->progress_interval,
+                      "Seconds of wall time between progress lines on stderr (0: none)")
+      ->capture_default_str();
+  return {command, [options] {
+            dem_run::RunOptions run;
+            run.scene_file = options->scene;
+            if (!options->output.empty()) run.output_directory = options->output;
+            run.resume = options->resume;
+            run.overwrite = options->overwrite;
+            run.progress_interval = options->progress_interval;
+            run.version = CLUMPFLOW_VERSION;
+            return dem_run::run_dem(run, std::cout, std::cerr);
+          }};
+}
+
+}  // namespace clumpflow::app

@@ -1,0 +1,30 @@
+#pragma once
+/// @brief The complete dynamic state of an Engine between two steps: what a checkpoint must hold for a
+/// bit-for-bit restart. Everything else (materials, settings, templates, walls) comes from the scene.
+///
+/// Held: every particle array in index order (ids, templates, x, q, v, L, ω, F, τ: F and τ are those of the
+/// last force pass, which used the half-step velocities, so they cannot be recomputed from the state), the
+/// sphere–sphere and sphere–wall contact histories (tangential springs, EPSD2 rolling torques), time, step
+/// count, next particle id and the elastic energy of the last pass.
+/// Not held: the Verlet list and the wall candidate lists. They are rebuilt on restore; the results do not
+/// depend on when they were built, because pairs are summed in sorted order and wall candidates in sphere
+/// order (neighbour_list.hpp), and both lists contain every touching contact while valid.
+#include <cstdint>
+#include <vector>
+
+#include "clumpflow/dem/contact_history.hpp"
+#include "clumpflow/dem/particles.hpp"
+
+namespace clumpflow::dem {
+
+struct EngineState {
+  double time = 0.0;            ///< s
+  std::uint64_t step_count = 0;
+  ParticleId next_id = 1;       ///< id the next added particle gets
+  double elastic_energy = 0.0;  ///< J, of the last force pass
+  Particles particles;          ///< every array, index order
+  std::vector<ContactHistoryStore::Entry> sphere_contacts;  ///< sorted by key
+  std::vector<ContactHistoryStore::Entry> wall_contacts;    ///< sorted by key
+};
+
+}  // namespace clumpflow::dem

@@ -1,0 +1,51 @@
+// Engine::export_state / restore_state: checkpoints and bit-for-bit restarts (engine_state.hpp).
+#include <fmt/format.h>
+
+#include "clumpflow/core/input_error.hpp"
+#include "clumpflow/dem/engine.hpp"
+
+namespace clumpflow::dem {
+
+EngineState Engine::export_state() const {
+  EngineState state;
+  state.time = time_;
+  state.step_count = step_count_;
+  state.next_id = next_id_;
+  state.elastic_energy = elastic_energy_;
+  state.particles = particles_;
+  state.sphere_contacts = sphere_history_.sorted_entries();
+  state.wall_contacts = wall_history_.sorted_entries();
+  return state;
+}
+
+void Engine::restore_state(const EngineState& state) {
+  const std::string source = "engine state";
+  const Particles& p = state.particles;
+  const std::size_t n = p.size();
+  if (p.template_index.size() != n || p.position.size() != n || p.orientation.size() != n || p.velocity.size() != n ||
+      p.angular_momentum.size() != n || p.angular_velocity.size() != n || p.force.size() != n || p.torque.size() != n)
+    throw_input_error(source, "particles", fmt::format("{} ids", n), "arrays of one length");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p.template_index[i] >= templates_.size())
+      throw_input_error(source, fmt::format("particle id {}", p.id[i]), fmt::format("template {}", p.template_index[i]),
+                        fmt::format("a template index below {}", templates_.size()));
+    if (p.id[i] == 0 || p.id[i] >= state.next_id || p.index_of(p.id[i]) != i)
+      throw_input_error(source, fmt::format("particle {}", i), fmt::format("id {}", p.id[i]),
+                        fmt::format("a unique id in [1, {})", state.next_id));
+  }
+  if (!(state.time >= 0.0)) throw_input_error(source, "time", fmt::format("{}", state.time), "a time >= 0 (s)");
+  particles_ = p;
+  time_ = state.time;
+  step_count_ = state.step_count;
+  next_id_ = state.next_id;
+  elastic_energy_ = state.elastic_energy;
+  sphere_history_.restore(state.sphere_contacts);
+  wall_history_.restore(state.wall_contacts);
+  // Sphere arrays and lists from the restored state; the forces are the restored ones (no force pass here).
+  rebuild_sphere_arrays();
+  update_spheres();
+  build_neighbours();
+  prepared_ = true;
+}
+
+}  // namespace clumpflow::dem

@@ -1,0 +1,45 @@
+#pragma once
+/// @brief Checkpoints of a DEM run: one HDF5 file, replaced atomically (temporary + rename), with the whole
+/// dynamic state of the engine (dem/engine_state.hpp) and what the run loop needs to continue: the snapshots
+/// written so far, wall time, the initial energies and the scene fingerprint that a --resume must match.
+///
+/// Layout: root attributes format, time, step_count, next_id, elastic_energy, wall_seconds, scene_fingerprint;
+/// /particles/{id (uint64), template (int64), position, orientation (w x y z), velocity, angular_momentum,
+/// angular_velocity, force, torque}; /contacts/{spheres,walls}/{first, second (uint64), tangential_displacement,
+/// rolling_torque}; /run/{snapshot_step (uint64), snapshot_time, snapshot_sphere_count (int64), initial_energy
+/// (translational, rotational, gravitational, elastic)}. Every double is stored as an IEEE binary64, bit for bit.
+/// No random-number state: insertion happens once, at t = 0, and is never redone on resume.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "clumpflow/dem/engine.hpp"
+
+namespace clumpflow::dem_run {
+
+struct SnapshotRecord {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  std::size_t sphere_count = 0;
+};
+
+/// The run loop's own state (beside the engine's).
+struct RunRecord {
+  std::string scene_fingerprint;
+  std::vector<SnapshotRecord> snapshots;  ///< index k is particles_<k>.h5
+  double wall_seconds = 0.0;              ///< spent in earlier sessions of this run
+  dem::EnergyReport initial_energy;
+};
+
+struct Checkpoint {
+  dem::EngineState state;
+  RunRecord run;
+};
+
+void write_checkpoint(const std::filesystem::path& path, const dem::EngineState& state, const RunRecord& run);
+
+/// Throws InputError naming the file when it is missing, unreadable or not a clumpflow DEM checkpoint.
+[[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+}  // namespace clumpflow::dem_run

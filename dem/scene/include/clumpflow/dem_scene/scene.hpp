@@ -1,0 +1,69 @@
+#pragma once
+/// @brief A DEM scene (docs/dem_scene.md): materials, clump templates, walls, insertions, gravity, contact
+/// settings and run control, read strictly from one YAML file, and the Engine built from it.
+/// Every bad key or value is refused with file:line:col (key.path), the value and the expectation (InputError).
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "clumpflow/dem/engine.hpp"
+#include "clumpflow/dem/insertion.hpp"
+#include "clumpflow/dem/material.hpp"
+#include "clumpflow/dem/time_step.hpp"
+
+namespace clumpflow::dem_scene {
+
+/// One `insertion:` entry: an InsertionRequest and where it was written (for "only n placed" errors).
+struct Insertion {
+  std::string template_name;
+  dem::InsertionRequest request;
+  std::string count_location;  ///< "<file>:<line>:<col> (insertion[k].count)"
+};
+
+/// The `time:` block, resolved to whole numbers of steps.
+struct RunControl {
+  double time_step = 0.0;                        ///< s (given, or rayleigh_fraction × the Rayleigh time)
+  std::optional<double> rayleigh_fraction;       ///< when the step was given as a fraction
+  double end_time = 0.0;                         ///< s, as written
+  std::uint64_t total_steps = 0;                 ///< ceil(end / dt)
+  std::uint64_t steps_per_output = 0;            ///< round(output_interval / dt), >= 1
+  std::uint64_t steps_per_checkpoint = 0;        ///< round(checkpoint_interval / dt), >= 1
+  double impact_velocity = 0.0;                  ///< m/s, for the Hertz-time check
+  bool force = false;                            ///< run even above the time-step limits
+  dem::TimeStepReport time_step_report;          ///< against the templates and walls of the scene
+  bool within_time_step_limits = true;
+};
+
+struct Scene {
+  std::filesystem::path file;
+  dem::MaterialTable materials;
+  std::vector<dem::ClumpTemplate> templates;  ///< index = template index of the engine
+  std::vector<std::string> template_sources;  ///< "sphere, diameter 0.002 m" or the clump file path
+  std::vector<dem::Wall> walls;
+  std::vector<Insertion> insertions;
+  dem::EngineSettings settings;  ///< gravity, contact settings, skin, time step
+  RunControl run;
+  nlohmann::json echo;  ///< the scene file as JSON (inputs echoed into summary.json)
+};
+
+/// Reads and checks the whole scene, including the time step against the engine's limits
+/// (dem::check_time_step, refused unless `time.force: true`). Throws InputError.
+[[nodiscard]] Scene read_scene(const std::filesystem::path& file);
+
+/// The engine with the scene's materials, templates and walls, and no particles.
+[[nodiscard]] dem::Engine build_empty_engine(const Scene& scene);
+
+/// build_empty_engine() plus every insertion. Throws InputError (at the insertion's count) when a region
+/// cannot hold the requested number of clumps.
+[[nodiscard]] dem::Engine build_engine(const Scene& scene);
+
+/// What must not change between a run and its --resume: the scene echo without the run-length keys
+/// (time.end, time.output_interval, time.checkpoint_interval), plus each template's sphere count and mass
+/// (a clump file may change under the same name). Compact JSON text.
+[[nodiscard]] std::string physics_fingerprint(const Scene& scene);
+
+}  // namespace clumpflow::dem_scene

@@ -1,0 +1,35 @@
+#pragma once
+// The scene's block readers, one file each (read_scene.cpp calls them in order).
+#include <functional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "clumpflow/core/scene_node.hpp"
+#include "clumpflow/dem_scene/scene.hpp"
+
+namespace clumpflow::dem_scene::detail {
+
+/// Runs `action`; an InputError from the engine (which knows no file) is re-thrown located at `node`.
+void located_at(const SceneNode& node, const std::function<void()>& action);
+
+/// entries() of a named map, refusing a name written twice (yaml-cpp keeps duplicates silently).
+[[nodiscard]] std::vector<std::pair<std::string, SceneNode>> named_entries(const SceneNode& map, std::string_view what);
+
+/// A material index from a name written at `node`.
+[[nodiscard]] std::size_t material_named(const dem::MaterialTable& materials, const SceneNode& node);
+
+void read_materials(const SceneNode& materials, dem::MaterialTable& table);
+void read_material_pairs(const SceneNode& pairs, dem::MaterialTable& table);
+void read_templates(const SceneNode& templates, Scene& scene);
+void read_walls(const SceneNode& walls, Scene& scene);
+void read_insertions(const SceneNode& insertions, Scene& scene);
+void read_contact(const SceneNode& contact, dem::EngineSettings& settings);
+/// The time: block; needs the templates and walls for the Rayleigh/Hertz times.
+void read_run_control(const SceneNode& time, Scene& scene);
+
+/// The YAML node as JSON: numbers as numbers, true/false as booleans, other scalars as strings.
+[[nodiscard]] nlohmann::json to_json(const YAML::Node& node);
+
+}  // namespace clumpflow::dem_scene::detail
