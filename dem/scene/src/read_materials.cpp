@@ -3,6 +3,7 @@
 
 #include <limits>
 
+#include "clumpflow/core/number_parsing.hpp"
 #include "readers.hpp"
 
 namespace clumpflow::dem_scene::detail {
@@ -11,8 +12,8 @@ namespace {
 double read_youngs_modulus(const SceneNode& node) {
   if (node.is_scalar() && node.yaml().Scalar() == "rigid") return std::numeric_limits<double>::infinity();
   if (node.is_scalar()) {
-    const double value = node.as_number();
-    if (value > 0.0) return value;
+    const auto value = parse_finite_double(node.yaml().Scalar());
+    if (value && *value > 0.0) return *value;
   }
   node.fail("a Young's modulus > 0 (Pa), or 'rigid'");
 }
