@@ -30,6 +30,28 @@ CommandResult run_clumpflow(const std::string& arguments) {
   return result;
 }
 
+BackgroundRun start_clumpflow(const std::string& arguments, const std::string& directory) {
+  BackgroundRun run;
+  run.out_path = directory + "/background.out";
+  run.err_path = directory + "/background.err";
+  const std::string command =
+      "exec " + std::string(CLUMPFLOW_BINARY) + " " + arguments + " >" + run.out_path + " 2>" + run.err_path;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  run.pid = pid;
+  return run;
+}
+
+int wait_for(const BackgroundRun& run) {
+  int status = 0;
+  if (::waitpid(run.pid, &status, 0) < 0) return -1;
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 std::string make_temp_directory(const std::string& stem) {
   const auto path = std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(path);

@@ -13,6 +13,19 @@ struct CommandResult {
 /// `arguments` is appended to the binary path as shell words (quote them yourself if needed).
 [[nodiscard]] CommandResult run_clumpflow(const std::string& arguments);
 
+/// A clumpflow process started in the background (stdout and stderr to files).
+struct BackgroundRun {
+  int pid = -1;
+  std::string out_path;
+  std::string err_path;
+};
+
+/// Starts `clumpflow arguments` without waiting (the shell execs the binary, so pid is clumpflow's own).
+[[nodiscard]] BackgroundRun start_clumpflow(const std::string& arguments, const std::string& directory);
+
+/// Waits for the process; returns its exit status, or 128 + signal number if a signal ended it.
+int wait_for(const BackgroundRun& run);
+
 /// A fresh empty directory under the system temp directory.
 [[nodiscard]] std::string make_temp_directory(const std::string& stem);
 

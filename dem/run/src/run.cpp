@@ -45,7 +45,10 @@ class Session {
 
   int run() {
     announce();
-    if (!options_.resume) write_snapshot_now();
+    if (!options_.resume) {
+      write_snapshot_now();
+      write_summary(false, std::nullopt);  // a run in progress has a summary from the start
+    }
     ProgressReporter progress(log_, "dem", options_.progress_interval, engine_.step_count(), scene_.run.total_steps);
     const std::uint64_t total = scene_.run.total_steps;
     std::optional<std::string> failure;
