@@ -1,0 +1,28 @@
+// ProgressReporter: the line shows step, time, the rate done/elapsed and ETA = steps left / rate.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "clumpflow/core/progress.hpp"
+
+namespace clumpflow {
+namespace {
+
+TEST(Progress, LineShowsRateAndTimeLeft) {
+  std::ostringstream out;
+  const ProgressReporter progress(out, "dem", 1.0, 1000, 5000);
+  // 1000 steps done since the start (step 1000 -> 2000) in 4 s: 250 steps/s; 3000 steps left: 12 s
+  EXPECT_EQ(progress.line(2000, 0.002, 4.0), "dem: step 2000/5000 (40.0 %), t = 0.002 s, 250 steps/s, ETA 12.0 s");
+  EXPECT_EQ(format_duration(185.0), "3 min 05 s");
+  EXPECT_EQ(format_duration(3725.0), "1 h 02 min");
+}
+
+TEST(Progress, SilentWhenOff) {
+  std::ostringstream out;
+  ProgressReporter progress(out, "dem", 0.0, 0, 100);
+  for (std::uint64_t step = 1; step <= 100; ++step) progress.update(step, 0.0);
+  EXPECT_TRUE(out.str().empty());
+}
+
+}  // namespace
+}  // namespace clumpflow
