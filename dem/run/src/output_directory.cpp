@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <regex>
+#include <cstdint>
+#include <optional>
+#include <string_view>
 #include <string>
 
 #include "clumpflow/core/input_error.hpp"
@@ -11,13 +13,30 @@
 namespace clumpflow::dem_run {
 namespace {
 
-const std::regex kSnapshot(R"(particles_(\d{6,})\.h5)");
-const std::regex kTemporary(R"((checkpoint\.h5|summary\.json|particles\.xdmf|particles_\d{6,}\.h5)\.tmp\.\d+)");
-
-bool is_run_file(const std::string& name) {
-  return name == "checkpoint.h5" || name == "summary.json" || name == "particles.xdmf" ||
-         std::regex_match(name, kSnapshot) || std::regex_match(name, kTemporary);
+bool all_digits(std::string_view text) {
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
+
+/// The number N of "particles_N.h5" (N of at least six digits), or nullopt.
+std::optional<std::uint64_t> snapshot_number(std::string_view name) {
+  constexpr std::string_view prefix = "particles_", suffix = ".h5";
+  if (!name.starts_with(prefix) || !name.ends_with(suffix)) return std::nullopt;
+  const std::string_view digits = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+  if (digits.size() < 6 || digits.size() > 18 || !all_digits(digits)) return std::nullopt;
+  return std::stoull(std::string(digits));
+}
+
+bool is_output_file(std::string_view name) {
+  return name == "checkpoint.h5" || name == "summary.json" || name == "particles.xdmf" || snapshot_number(name);
+}
+
+/// "<output file>.tmp.<pid>": what write_file_atomically and hdf5::write_atomically leave when interrupted.
+bool is_temporary(std::string_view name) {
+  const auto at = name.rfind(".tmp.");
+  return at != std::string_view::npos && all_digits(name.substr(at + 5)) && is_output_file(name.substr(0, at));
+}
+
+bool is_run_file(std::string_view name) { return is_output_file(name) || is_temporary(name); }
 
 }  // namespace
 
@@ -48,12 +67,8 @@ void prepare_new_run_directory(const std::filesystem::path& directory, bool over
 void clean_for_resume(const std::filesystem::path& directory, std::size_t snapshot_count) {
   for (const auto& file : run_files(directory)) {
     const std::string name = file.filename().string();
-    std::smatch match;
-    if (std::regex_match(name, kTemporary)) {
-      std::filesystem::remove(file);
-    } else if (std::regex_match(name, match, kSnapshot) && std::stoull(match[1].str()) >= snapshot_count) {
-      std::filesystem::remove(file);
-    }
+    const auto number = snapshot_number(name);
+    if (is_temporary(name) || (number && *number >= snapshot_count)) std::filesystem::remove(file);
   }
 }
 
