@@ -24,7 +24,10 @@ nlohmann::json make_summary(const SummaryInput& input) {
   summary["scene"] = input.scene.file.string();
   summary["output_directory"] = input.output_directory.string();
   summary["inputs"] = input.scene.echo;
-  summary["parts_built"] = {"materials", "templates", "walls", "particles"};
+  nlohmann::json parts = {"materials", "templates"};
+  if (!engine.walls().empty()) parts.push_back("walls");
+  parts.push_back("particles");
+  summary["parts_built"] = parts;  // a DEM-only scene: no fluid grid, no body
   nlohmann::json templates = nlohmann::json::array();
   for (std::size_t t = 0; t < engine.templates().size(); ++t) {
     const dem::ClumpTemplate& shape = engine.templates()[t];
