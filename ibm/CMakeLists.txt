@@ -25,4 +25,4 @@ add_library(clumpflow_ibm
 )
 add_library(clumpflow::ibm ALIAS clumpflow_ibm)
 target_include_directories(clumpflow_ibm PUBLIC include)
-target_link_libraries(clumpflow_ibm PUBLIC clumpflow::core clumpflow::geometry PkgConfig::PETSc MPI::MPI_CXX PRIVATE HDF5::HDF5 clumpflow::options)
+target_link_libraries(clumpflow_ibm PUBLIC clumpflow::core clumpflow::geometry PkgConfig::PETSc MPI::MPI_CXX PRIVATE HDF5::HDF5 clumpflow::core_hdf5 clumpflow::options)

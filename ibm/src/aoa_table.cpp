@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <limits>
+#include <span>
 
 #include "clumpflow/core/atomic_file.hpp"
+#include "clumpflow/core/hdf5_file.hpp"
 
 namespace clumpflow::ibm {
 namespace {
@@ -51,6 +53,39 @@ void write_aoa_table(const std::vector<AoaTableRow>& rows, const std::filesystem
                         r.seconds_per_step);
   }
   write_text_atomically(folder / "aoa_table.csv", text);
+  hdf5::write_atomically(folder / "aoa_table.h5", [&](hdf5::File& file) {
+    auto column = [&](const char* name, auto member) {
+      std::vector<double> values;
+      for (const auto& r : rows) values.push_back(static_cast<double>(r.*member));
+      file.write(name, std::span<const double>(values));
+    };
+    column("reynolds", &AoaTableRow::reynolds);
+    column("angle_deg", &AoaTableRow::angle);
+    column("c_d", &AoaTableRow::c_d);
+    column("c_d_uncertainty", &AoaTableRow::c_d_uncertainty);
+    column("c_l_y", &AoaTableRow::c_l_y);
+    column("c_l_z", &AoaTableRow::c_l_z);
+    column("c_t_x", &AoaTableRow::c_t_x);
+    column("c_t_y", &AoaTableRow::c_t_y);
+    column("c_t_z", &AoaTableRow::c_t_z);
+    column("c_d_control_volume", &AoaTableRow::c_d_control_volume);
+    column("resolution_dv_over_h", &AoaTableRow::resolution);
+    column("blockage", &AoaTableRow::blockage);
+    column("cells", &AoaTableRow::cells);
+    column("steps", &AoaTableRow::steps);
+    column("ranks", &AoaTableRow::ranks);
+    column("simulated_time", &AoaTableRow::simulated_time);
+    column("wall_seconds", &AoaTableRow::wall_seconds);
+    column("seconds_per_step", &AoaTableRow::seconds_per_step);
+    std::string names, statuses;
+    for (const auto& r : rows) {
+      names += (names.empty() ? "" : ",") + r.name;
+      statuses += (statuses.empty() ? "" : ",") + r.status;
+    }
+    file.set_attribute("/", "cases", names);
+    file.set_attribute("/", "status", statuses);
+    file.set_attribute("/", "coefficients", "forces on (1/2) rho U^2 pi d_V^2/4, torques times d_V, about the centre of mass, solver frame");
+  });
 }
 
 }  // namespace clumpflow::ibm

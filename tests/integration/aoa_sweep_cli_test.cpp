@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli_runner.hpp"
+#include "clumpflow/core/hdf5_file.hpp"
 
 namespace clumpflow::test {
 namespace {
@@ -50,6 +51,12 @@ TEST(AoaSweepCli, DumbbellLiftVanishesOnItsSymmetryAxesAndTheSweepResumes) {
   EXPECT_LT(std::abs(lift90), 0.01 * cd90);
   // inclined: a lift of the order of the drag difference between broadside and axial flow, pushing the body broadside
   EXPECT_GT(lift45, 0.2 * (cd90 - cd0));
+  // the HDF5 table holds the same numbers
+  auto file = hdf5::File::open_read_only(dir + "/out/aoa_table.h5");
+  const auto cd = file.read_doubles("c_d");
+  ASSERT_EQ(cd.values.size(), 3u);
+  EXPECT_NEAR(cd.values[1], cd45, 1e-6 * cd45);  // the CSV prints 7 digits
+  EXPECT_EQ(file.string_attribute("/", "cases"), "re20_angle0,re20_angle45,re20_angle90");
   EXPECT_LT(cd0, cd45);  // drag grows from axial to broadside flow
   EXPECT_LT(cd45, cd90);
 

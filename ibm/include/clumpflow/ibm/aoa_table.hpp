@@ -1,7 +1,8 @@
 #pragma once
 /// @brief The reference table of an angle-of-attack sweep: one row per case with the coefficients, their
 /// uncertainties, the control-volume drag, and the run's metadata (status, grid, steps, wall time), written
-/// as aoa_table.csv (atomically).
+/// as aoa_table.csv and aoa_table.h5 (one dataset per column; case names and statuses as string attributes), both
+/// atomically.
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -22,7 +23,7 @@ struct AoaTableRow {
 /// Reads the row of one case from its summary.json.
 [[nodiscard]] AoaTableRow aoa_table_row(double reynolds, double angle, const std::string& name, const nlohmann::json& summary);
 
-/// <folder>/aoa_table.csv
+/// <folder>/aoa_table.csv and <folder>/aoa_table.h5
 void write_aoa_table(const std::vector<AoaTableRow>& rows, const std::filesystem::path& folder);
 
 }  // namespace clumpflow::ibm
