@@ -53,6 +53,7 @@ def main():
     parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere_error_vs_time"))
     parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
     parser.add_argument("--domains", help="comma-separated subset of the study's domains to run (default: all)")
+    parser.add_argument("--resolutions", help="comma-separated subset of the study's resolutions to run (default: all)")
     parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
     args = parser.parse_args()
     with open(os.path.join(HERE, "study.json")) as f:
@@ -63,7 +64,8 @@ def main():
         for domain in study["domains"]:
             for resolution in study["resolutions"]:
                 name = f"re{re_text}_{domain}_h{resolution}"
-                selected = args.domains is None or domain in args.domains.split(",")
+                selected = (args.domains is None or domain in args.domains.split(",")) and (
+                    args.resolutions is None or str(resolution) in args.resolutions.split(","))
                 s = run_case(args.output, name, scene_text(study, float(re_text), resolution, domain), args.binary, args.ranks,
                              run=selected and not args.only_report)
                 if s is None:
