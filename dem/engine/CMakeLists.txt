@@ -6,6 +6,9 @@ add_library(clumpflow_dem_engine
   src/particles.cpp
   src/contact_model.cpp
   src/walls.cpp
+  src/mesh_wall.cpp
+  src/mesh_wall_tree.cpp
+  src/engine_walls.cpp
   src/neighbour_list.cpp
   src/rigid_body.cpp
   src/time_step.cpp
@@ -14,4 +17,6 @@ add_library(clumpflow_dem_engine
 )
 add_library(clumpflow::dem_engine ALIAS clumpflow_dem_engine)
 target_include_directories(clumpflow_dem_engine PUBLIC include)
-target_link_libraries(clumpflow_dem_engine PUBLIC clumpflow::geometry clumpflow::core Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt)
+target_link_libraries(clumpflow_dem_engine PUBLIC clumpflow::geometry clumpflow::core Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt CGAL::CGAL)
+# CGAL stays inside src/mesh_wall_tree.cpp; its boost::optional trips -Wmaybe-uninitialized when inlined.
+set_source_files_properties(src/mesh_wall_tree.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -14,17 +14,6 @@ namespace {
 
 std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
 
-/// True if a sphere centred at `centre` of radius `radius` may touch the wall before it moves by `skin`.
-bool wall_candidate(const WallShape& shape, const Eigen::Vector3d& centre, double radius, double skin) {
-  WallShape widened = shape;
-  if (auto* cylinder = std::get_if<CylinderWall>(&widened)) {
-    cylinder->axial_min -= skin;
-    cylinder->axial_max += skin;
-  }
-  const WallProximity proximity = wall_proximity(widened, centre);
-  return proximity.applicable && proximity.distance < radius + skin;
-}
-
 }  // namespace
 
 Engine::Engine(MaterialTable materials, EngineSettings settings)
@@ -56,6 +45,9 @@ std::size_t Engine::add_template(ClumpTemplate clump_template) {
 
 std::size_t Engine::add_wall(Wall wall) {
   validate_wall(wall);
+  if (walls_.size() + 1 >= kMaxWalls)
+    throw_input_error(fmt::format("wall '{}'", wall.name), "count", fmt::format("{}", walls_.size() + 1),
+                      fmt::format("fewer than {} walls", kMaxWalls));
   if (wall.material >= materials_.size())
     throw_input_error(fmt::format("wall '{}'", wall.name), "material", fmt::format("{}", wall.material),
                       fmt::format("a material index below {}", materials_.size()));
@@ -137,6 +129,7 @@ void Engine::step() {
   drift(h);
   check_finite(step_count_ + 1);  // before a non-finite position reaches the neighbour search
   update_spheres();
+  force_time_ = time_ + h;
   update_neighbours();
   compute_forces(true);
   kick(0.5 * h);
@@ -184,6 +177,7 @@ void Engine::update_spheres() {
 
 void Engine::update_neighbours() {
   if (neighbours_->needs_rebuild(spheres_.position)) build_neighbours();
+  else update_wall_candidates();  // moving walls that went further than skin/2
 }
 
 void Engine::compute_forces(bool update_history) {
@@ -193,8 +187,19 @@ void Engine::compute_forces(bool update_history) {
   }
   elastic_energy_ = 0.0;
   for (const auto& [a, b] : neighbours_->pairs()) add_sphere_contact(a, b, update_history);
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+  wall_poses_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
+    if (std::holds_alternative<MeshWall>(walls_[w].shape)) {
+      const std::vector<std::uint32_t>& start = wall_triangle_start_[w];
+      for (std::size_t k = 0; k < wall_candidates_[w].size(); ++k)
+        add_mesh_contacts(wall_candidates_[w][k], w,
+                          std::span<const std::uint32_t>(wall_triangles_[w]).subspan(start[k], start[k + 1] - start[k]),
+                          update_history);
+    } else {
+      for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+    }
+  }
   sphere_history_.end_pass();
   wall_history_.end_pass();
 }
@@ -223,6 +228,7 @@ void Engine::prepare() {
   if (prepared_) return;
   rebuild_sphere_arrays();
   update_spheres();
+  force_time_ = time_;
   build_neighbours();
   compute_forces(false);  // forces of the current state; springs are not advanced (no time passes)
   prepared_ = true;
@@ -253,11 +259,11 @@ void Engine::build_neighbours() {
     neighbours_.emplace(skin);
   }
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
-  wall_candidates_.assign(walls_.size(), {});
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t s = 0; s < spheres_.size(); ++s)
-      if (wall_candidate(walls_[w].shape, spheres_.position[s], spheres_.radius[s], neighbours_->skin()))
-        wall_candidates_[w].push_back(static_cast<std::uint32_t>(s));
+  wall_candidates_.resize(walls_.size());
+  wall_triangle_start_.resize(walls_.size());
+  wall_triangles_.resize(walls_.size());
+  wall_candidates_time_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) build_wall_candidates(w);
 }
 
 // ---------------------------------------------------------------------------------------------------
@@ -296,30 +302,6 @@ void Engine::add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_hi
   particles_.force[pb] -= f.force;
   particles_.torque[pa] += arm_a.cross(f.force) + f.rolling_torque;
   particles_.torque[pb] -= arm_b.cross(f.force) + f.rolling_torque;
-  elastic_energy_ += f.elastic_energy;
-}
-
-void Engine::add_wall_contact(std::uint32_t s, std::size_t w, bool update_history) {
-  const WallProximity proximity = wall_proximity(walls_[w].shape, spheres_.position[s]);
-  const double radius = spheres_.radius[s];
-  if (!proximity.applicable || proximity.distance >= radius) return;
-  const std::uint32_t p = spheres_.owner[s];
-  const ClumpTemplate& t = templates_[particles_.template_index[p]];
-  ContactKinematics contact;
-  contact.normal = proximity.normal;
-  contact.overlap = radius - proximity.distance;
-  contact.effective_radius = radius;
-  contact.effective_mass = t.mass;
-  const Eigen::Vector3d point = spheres_.position[s] - (radius - 0.5 * contact.overlap) * proximity.normal;
-  const Eigen::Vector3d arm = point - particles_.position[p];
-  contact.relative_velocity = particles_.velocity[p] + particles_.angular_velocity[p].cross(arm);
-  contact.relative_angular_velocity = particles_.angular_velocity[p];
-
-  ContactHistory& history = wall_history_.touch({spheres_.id[s], static_cast<std::uint64_t>(w)});
-  const ContactForces f = hertz_mindlin(contact, materials_.pair(t.material, walls_[w].material), settings_.contact,
-                                        settings_.time_step, update_history, history);
-  particles_.force[p] += f.force;
-  particles_.torque[p] += arm.cross(f.force) + f.rolling_torque;
   elastic_energy_ += f.elastic_energy;
 }
 

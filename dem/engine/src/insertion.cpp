@@ -108,7 +108,7 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
         const double r = shape.sphere_radii[k];
         if (grid.overlaps(centres[k], r, request.minimum_gap)) free = false;
         for (const Wall& wall : engine.walls()) {
-          const WallProximity proximity = wall_proximity(wall.shape, centres[k]);
+          const WallProximity proximity = wall_proximity(wall, centres[k], engine.time());
           if (proximity.applicable && proximity.distance < r + request.minimum_gap) free = false;
         }
       }

@@ -17,6 +17,15 @@ struct ContactKey {
   friend bool operator==(const ContactKey&, const ContactKey&) = default;
 };
 
+/// Walls are numbered below 2^24 in a wall contact key; a triangle-mesh contact also carries the triangle
+/// it was closest to (see Engine's mesh contacts): second = wall | (triangle + 1) << 24.
+inline constexpr unsigned kWallIndexBits = 24;
+inline constexpr std::uint64_t kMaxWalls = std::uint64_t{1} << kWallIndexBits;
+[[nodiscard]] constexpr ContactKey wall_contact_key(std::uint64_t sphere, std::uint64_t wall) { return {sphere, wall}; }
+[[nodiscard]] constexpr ContactKey mesh_contact_key(std::uint64_t sphere, std::uint64_t wall, std::uint64_t triangle) {
+  return {sphere, wall | ((triangle + 1) << kWallIndexBits)};
+}
+
 struct ContactKeyHash {
   std::size_t operator()(const ContactKey& key) const noexcept {
     // splitmix64-style mixing of both halves
@@ -48,6 +57,16 @@ class ContactHistoryStore {
     auto [it, inserted] = current_.try_emplace(key);
     if (inserted) {
       if (const auto old = previous_.find(key); old != previous_.end()) it->second = old->second;
+    }
+    return it->second;
+  }
+  /// As touch(key), but a contact new in this pass starts from `carried` (if not null) instead of a fresh
+  /// history: a contact that moved to another key (a sphere sliding onto the next mesh triangle) keeps its springs.
+  ContactHistory& touch(const ContactKey& key, const ContactHistory* carried) {
+    auto [it, inserted] = current_.try_emplace(key);
+    if (inserted) {
+      if (const auto old = previous_.find(key); old != previous_.end()) it->second = old->second;
+      else if (carried != nullptr) it->second = *carried;
     }
     return it->second;
   }

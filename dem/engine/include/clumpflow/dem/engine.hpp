@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -24,6 +25,7 @@
 #include "clumpflow/dem/contact_history.hpp"
 #include "clumpflow/dem/contact_model.hpp"
 #include "clumpflow/dem/material.hpp"
+#include "clumpflow/dem/mesh_wall.hpp"
 #include "clumpflow/dem/neighbour_list.hpp"
 #include "clumpflow/dem/particles.hpp"
 #include "clumpflow/dem/time_step.hpp"
@@ -132,7 +134,13 @@ class Engine {
   void rebuild_sphere_arrays();
   void build_neighbours();
   void add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history);
+  void build_wall_candidates(std::size_t wall);
+  void update_wall_candidates();
   void add_wall_contact(std::uint32_t sphere, std::size_t wall, bool update_history);
+  void add_mesh_contacts(std::uint32_t sphere, std::size_t wall, std::span<const std::uint32_t> triangles,
+                         bool update_history);
+  void apply_wall_contact(std::uint32_t sphere, std::size_t wall, const Eigen::Vector3d& normal, double overlap,
+                          const ContactKey& key, const ContactHistory* carried, bool update_history);
 
   MaterialTable materials_;
   EngineSettings settings_;
@@ -141,7 +149,16 @@ class Engine {
   Particles particles_;
   Spheres spheres_;
   std::optional<NeighbourList> neighbours_;
-  std::vector<std::vector<std::uint32_t>> wall_candidates_;  // per wall: spheres within r + skin at build
+  // Per wall: spheres within r + skin at the last candidate build, and (mesh walls) for candidate k its
+  // triangles within r + skin: wall_triangles_[w][wall_triangle_start_[w][k] .. wall_triangle_start_[w][k + 1]).
+  std::vector<std::vector<std::uint32_t>> wall_candidates_;
+  std::vector<std::vector<std::uint32_t>> wall_triangle_start_;
+  std::vector<std::vector<std::uint32_t>> wall_triangles_;
+  std::vector<double> wall_candidates_time_;  // s, when each wall's candidates were built
+  std::vector<WallPose> wall_poses_;          // at the time of the current force pass
+  double force_time_ = 0.0;                   // s, the time the current force pass evaluates
+  MeshContactScratch mesh_scratch_;
+  std::vector<MeshContactRegion> mesh_regions_;
   ContactHistoryStore sphere_history_;
   ContactHistoryStore wall_history_;
   double elastic_energy_ = 0.0;

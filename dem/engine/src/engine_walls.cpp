@@ -1,0 +1,109 @@
+// Engine: sphere–wall contacts (plane, cylinder, cone, triangle mesh; static or moving). docs/dem.md sec. 6.
+#include <cmath>
+#include <variant>
+
+#include "clumpflow/dem/engine.hpp"
+
+namespace clumpflow::dem {
+
+// Candidates: spheres within r + skin of the wall (for a mesh, with their triangles within r + skin), at
+// the wall's pose of the current force pass. Complete while spheres and wall each move less than skin/2.
+void Engine::build_wall_candidates(std::size_t w) {
+  const Wall& wall = walls_[w];
+  const WallPose pose = wall_pose(wall.motion, force_time_);
+  const double skin = neighbours_->skin();
+  std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+  candidates.clear();
+  wall_candidates_time_[w] = force_time_;
+  if (const auto* mesh = std::get_if<MeshWall>(&wall.shape)) {
+    std::vector<std::uint32_t>& start = wall_triangle_start_[w];
+    std::vector<std::uint32_t>& triangles = wall_triangles_[w];
+    start.assign(1, 0);
+    triangles.clear();
+    for (std::size_t s = 0; s < spheres_.size(); ++s) {
+      const std::size_t before = triangles.size();
+      mesh->surface->triangles_near(pose.to_reference(spheres_.position[s]), spheres_.radius[s] + skin, triangles);
+      if (triangles.size() == before) continue;
+      candidates.push_back(static_cast<std::uint32_t>(s));
+      start.push_back(static_cast<std::uint32_t>(triangles.size()));
+    }
+    return;
+  }
+  WallShape widened = wall.shape;
+  if (auto* cylinder = std::get_if<CylinderWall>(&widened)) {
+    cylinder->axial_min -= skin;
+    cylinder->axial_max += skin;
+  }
+  for (std::size_t s = 0; s < spheres_.size(); ++s) {
+    const WallProximity proximity = wall_proximity(widened, pose.to_reference(spheres_.position[s]));
+    if (proximity.applicable && proximity.distance < spheres_.radius[s] + skin)
+      candidates.push_back(static_cast<std::uint32_t>(s));
+  }
+}
+
+void Engine::update_wall_candidates() {
+  const double half_skin = 0.5 * neighbours_->skin();
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (wall_displacement_bound(walls_[w], force_time_ - wall_candidates_time_[w]) > half_skin) build_wall_candidates(w);
+}
+
+void Engine::add_wall_contact(std::uint32_t s, std::size_t w, bool update_history) {
+  const WallPose& pose = wall_poses_[w];
+  const WallProximity proximity = wall_proximity(walls_[w].shape, pose.to_reference(spheres_.position[s]));
+  const double radius = spheres_.radius[s];
+  if (!proximity.applicable || proximity.distance >= radius) return;
+  apply_wall_contact(s, w, pose.direction_to_world(proximity.normal), radius - proximity.distance,
+                     wall_contact_key(spheres_.id[s], w), nullptr, update_history);
+}
+
+// One contact per touching region (mesh_wall.hpp). The history is stored under the region's closest
+// triangle; a region that has no history under that key takes the one of its members' keys from the last
+// pass, so a sphere sliding from one triangle onto the next keeps its tangential spring.
+void Engine::add_mesh_contacts(std::uint32_t s, std::size_t w, std::span<const std::uint32_t> triangles,
+                               bool update_history) {
+  const WallPose& pose = wall_poses_[w];
+  const auto& surface = *std::get<MeshWall>(walls_[w].shape).surface;
+  const double radius = spheres_.radius[s];
+  mesh_contact_regions(surface, pose.to_reference(spheres_.position[s]), radius, triangles, mesh_scratch_, mesh_regions_);
+  const SphereId sphere = spheres_.id[s];
+  for (const MeshContactRegion& region : mesh_regions_) {
+    const ContactKey key = mesh_contact_key(sphere, w, region.closest_triangle);
+    const ContactHistory* carried = nullptr;
+    if (wall_history_.find(key) == nullptr) {
+      for (std::uint32_t k = 0; k < region.member_count && carried == nullptr; ++k)
+        carried = wall_history_.find(mesh_contact_key(sphere, w, mesh_scratch_.members[region.first_member + k]));
+    }
+    apply_wall_contact(s, w, pose.direction_to_world(region.normal), radius - region.distance, key, carried,
+                       update_history);
+  }
+}
+
+// A wall is a body of infinite mass and radius (R* = r, m* = clump mass) moving rigidly with its pose:
+// the relative velocity at the contact point subtracts the wall's surface velocity there.
+void Engine::apply_wall_contact(std::uint32_t s, std::size_t w, const Eigen::Vector3d& normal, double overlap,
+                                const ContactKey& key, const ContactHistory* carried, bool update_history) {
+  const double radius = spheres_.radius[s];
+  const std::uint32_t p = spheres_.owner[s];
+  const ClumpTemplate& t = templates_[particles_.template_index[p]];
+  const WallPose& pose = wall_poses_[w];
+  ContactKinematics contact;
+  contact.normal = normal;
+  contact.overlap = overlap;
+  contact.effective_radius = radius;
+  contact.effective_mass = t.mass;
+  const Eigen::Vector3d point = spheres_.position[s] - (radius - 0.5 * overlap) * normal;
+  const Eigen::Vector3d arm = point - particles_.position[p];
+  contact.relative_velocity =
+      particles_.velocity[p] + particles_.angular_velocity[p].cross(arm) - pose.surface_velocity(point);
+  contact.relative_angular_velocity =
+      pose.moving ? Eigen::Vector3d(particles_.angular_velocity[p] - pose.angular_velocity) : particles_.angular_velocity[p];
+
+  ContactHistory& history = wall_history_.touch(key, carried);
+  const ContactForces f = hertz_mindlin(contact, materials_.pair(t.material, walls_[w].material), settings_.contact,
+                                        settings_.time_step, update_history, history);
+  particles_.force[p] += f.force;
+  particles_.torque[p] += arm.cross(f.force) + f.rolling_torque;
+  elastic_energy_ += f.elastic_energy;
+}
+
+}  // namespace clumpflow::dem
