@@ -14,6 +14,7 @@ add_library(clumpflow_dem_engine
   src/time_step.cpp
   src/engine.cpp
   src/insertion.cpp
+  src/rate_insertion.cpp
 )
 add_library(clumpflow::dem_engine ALIAS clumpflow_dem_engine)
 target_include_directories(clumpflow_dem_engine PUBLIC include)

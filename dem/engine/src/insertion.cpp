@@ -60,11 +60,44 @@ class SphereGrid {
 }  // namespace
 
 InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
+  DistributionInsertionRequest general;
+  general.distribution = {{request.template_index, 1.0}};
+  general.count = request.count;
+  general.region_low = request.region_low;
+  general.region_high = request.region_high;
+  general.velocity = request.velocity;
+  general.random_orientation = request.random_orientation;
+  general.minimum_gap = request.minimum_gap;
+  general.seed = request.seed;
+  general.attempts_per_clump = request.attempts_per_clump;
+  return insert_distribution(engine, general);
+}
+
+InsertionResult insert_distribution(Engine& engine, const DistributionInsertionRequest& request) {
   const std::string source = "insertion";
-  if (request.template_index >= engine.templates().size())
-    throw_input_error(source, "template", fmt::format("{}", request.template_index),
-                      fmt::format("a template index below {}", engine.templates().size()));
-  const ClumpTemplate& shape = engine.clump_template(request.template_index);
+  if (request.distribution.empty()) throw_input_error(source, "distribution", "empty", "at least one template");
+  double fraction_sum = 0.0;
+  std::vector<Eigen::Vector3d> lows, highs;
+  double largest_radius = 0.0;
+  for (const TemplateFraction& entry : request.distribution) {
+    if (entry.template_index >= engine.templates().size())
+      throw_input_error(source, "template", fmt::format("{}", entry.template_index),
+                        fmt::format("a template index below {}", engine.templates().size()));
+    if (!std::isfinite(entry.number_fraction) || entry.number_fraction < 0.0)
+      throw_input_error(source, "number_fraction", fmt::format("{}", entry.number_fraction), "a fraction >= 0");
+    fraction_sum += entry.number_fraction;
+    const ClumpTemplate& shape = engine.clump_template(entry.template_index);
+    // The centre of mass must keep the whole clump (bounding radius b) inside the box.
+    lows.push_back(request.region_low.array() + shape.bounding_radius);
+    highs.push_back(request.region_high.array() - shape.bounding_radius);
+    if (request.region_low.allFinite() && request.region_high.allFinite() &&
+        (request.region_low.array() < request.region_high.array()).all() && !(lows.back().array() <= highs.back().array()).all())
+      throw_input_error(source, "region", "a box smaller than the clump",
+                        fmt::format("edges of at least 2 × the bounding radius {} m of '{}'", shape.bounding_radius,
+                                    shape.name));
+    largest_radius = std::max(largest_radius, *std::max_element(shape.sphere_radii.begin(), shape.sphere_radii.end()));
+  }
+  if (!(fraction_sum > 0.0)) throw_input_error(source, "number_fraction", "all 0", "fractions with a positive sum");
   if (!request.region_low.allFinite() || !request.region_high.allFinite() ||
       !(request.region_low.array() < request.region_high.array()).all())
     throw_input_error(source, "region", fmt::format("({}, {}, {}) to ({}, {}, {})", request.region_low.x(),
@@ -72,18 +105,10 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
                                                     request.region_high.x(), request.region_high.y(),
                                                     request.region_high.z()),
                       "finite box corners with low < high on every axis");
-  // The centre of mass must keep the whole clump (bounding radius b) inside the box.
-  const Eigen::Vector3d low = request.region_low.array() + shape.bounding_radius;
-  const Eigen::Vector3d high = request.region_high.array() - shape.bounding_radius;
-  if (!(low.array() <= high.array()).all())
-    throw_input_error(source, "region", "a box smaller than the clump",
-                      fmt::format("edges of at least 2 × the bounding radius {} m of '{}'", shape.bounding_radius,
-                                  shape.name));
   if (!std::isfinite(request.minimum_gap) || request.minimum_gap < 0.0)
     throw_input_error(source, "minimum_gap", fmt::format("{}", request.minimum_gap), "a gap >= 0 (m)");
 
   engine.prepare();
-  double largest_radius = *std::max_element(shape.sphere_radii.begin(), shape.sphere_radii.end());
   for (const double r : engine.spheres().radius) largest_radius = std::max(largest_radius, r);
   SphereGrid grid(2.0 * largest_radius + request.minimum_gap);
   for (std::size_t s = 0; s < engine.spheres().size(); ++s) grid.add(engine.spheres().position[s], engine.spheres().radius[s]);
@@ -92,8 +117,27 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::normal_distribution<double> gaussian;
   InsertionResult result;
-  std::vector<Eigen::Vector3d> centres(shape.sphere_count());
+  std::vector<Eigen::Vector3d> centres;
   while (result.ids.size() < request.count) {
+    // Template by number fraction (inverse of the cumulative sum); one template draws nothing.
+    std::size_t pick = 0;
+    if (request.distribution.size() > 1) {
+      const double target = unit(random) * fraction_sum;
+      double cumulative = 0.0;
+      pick = request.distribution.size() - 1;
+      for (std::size_t k = 0; k < request.distribution.size(); ++k) {
+        cumulative += request.distribution[k].number_fraction;
+        if (target < cumulative) {
+          pick = k;
+          break;
+        }
+      }
+    }
+    const std::size_t template_index = request.distribution[pick].template_index;
+    const ClumpTemplate& shape = engine.clump_template(template_index);
+    const Eigen::Vector3d& low = lows[pick];
+    const Eigen::Vector3d& high = highs[pick];
+    centres.resize(shape.sphere_count());
     bool placed = false;
     for (std::size_t attempt = 0; attempt < request.attempts_per_clump && !placed; ++attempt) {
       ++result.attempts;
@@ -114,7 +158,7 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
       }
       if (!free) continue;
       ParticleInit init;
-      init.template_index = request.template_index;
+      init.template_index = template_index;
       init.position = position;
       init.orientation = orientation;
       init.velocity = request.velocity;

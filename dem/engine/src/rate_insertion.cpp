@@ -1,0 +1,53 @@
+#include "clumpflow/dem/rate_insertion.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "clumpflow/core/input_error.hpp"
+
+namespace clumpflow::dem {
+
+RateInsertion::RateInsertion(RateInsertionSettings settings) : settings_(std::move(settings)) {
+  const std::string source = "rate insertion";
+  if (!std::isfinite(settings_.rate) || settings_.rate <= 0.0)
+    throw_input_error(source, "rate", fmt::format("{}", settings_.rate), "clumps per second > 0");
+  if (!std::isfinite(settings_.interval) || settings_.interval <= 0.0)
+    throw_input_error(source, "interval", fmt::format("{}", settings_.interval), "seconds between batches > 0");
+  if (!std::isfinite(settings_.start_time) || std::isnan(settings_.end_time) || settings_.end_time < settings_.start_time)
+    throw_input_error(source, "end_time", fmt::format("{}", settings_.end_time),
+                      fmt::format("a time >= start_time {}", settings_.start_time));
+}
+
+double RateInsertion::next_batch_time() const {
+  return settings_.start_time + static_cast<double>(batches_) * settings_.interval;
+}
+
+InsertionResult RateInsertion::insert_due(Engine& engine) {
+  InsertionResult total;
+  const double now = engine.time() + 0.5 * engine.settings().time_step;
+  while (next_batch_time() <= now && next_batch_time() <= settings_.end_time) {
+    // Cumulative rounding: after batch k, floor(rate (k + 1) interval) requested in total.
+    const auto due = static_cast<std::size_t>(
+        std::floor(settings_.rate * static_cast<double>(batches_ + 1) * settings_.interval * (1.0 + 1e-12)));
+    DistributionInsertionRequest batch;
+    batch.distribution = settings_.distribution;
+    batch.count = due - requested_;
+    batch.region_low = settings_.region_low;
+    batch.region_high = settings_.region_high;
+    batch.velocity = settings_.velocity;
+    batch.random_orientation = settings_.random_orientation;
+    batch.minimum_gap = settings_.minimum_gap;
+    batch.seed = settings_.seed + batches_;
+    batch.attempts_per_clump = settings_.attempts_per_clump;
+    requested_ = due;
+    ++batches_;
+    if (batch.count == 0) continue;
+    const InsertionResult placed = insert_distribution(engine, batch);
+    placed_ += placed.ids.size();
+    total.ids.insert(total.ids.end(), placed.ids.begin(), placed.ids.end());
+    total.attempts += placed.attempts;
+  }
+  return total;
+}
+
+}  // namespace clumpflow::dem
