@@ -8,3 +8,7 @@ target_link_libraries(drag_benchmark PRIVATE clumpflow::options clumpflow::drag 
 add_executable(sphere_curve_report sphere_curve_report.cpp)
 target_link_libraries(sphere_curve_report PRIVATE clumpflow::options clumpflow::drag fmt::fmt)
 target_compile_definitions(sphere_curve_report PRIVATE CLUMPFLOW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+# DEM settling benchmark (issue 4 speed target; docs/benchmarks.md). Plain program: prints figures.
+add_executable(dem_settling_benchmark dem_settling_benchmark.cpp)
+target_link_libraries(dem_settling_benchmark PRIVATE clumpflow::options clumpflow::dem_engine fmt::fmt)

@@ -1,10 +1,12 @@
 #include "clumpflow/dem/engine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
@@ -39,6 +41,11 @@ std::size_t Engine::add_template(ClumpTemplate clump_template) {
     throw_input_error(source, "mass", fmt::format("{} kg, inertia {}", clump_template.mass,
                                                   vector_text(clump_template.principal_inertia)),
                       "a positive finite mass and principal moments");
+  const Eigen::Vector3d& inertia = clump_template.principal_inertia;
+  template_is_isotropic_.push_back(inertia.x() == inertia.y() && inertia.y() == inertia.z());
+  template_inverse_mass_.push_back(1.0 / clump_template.mass);
+  template_inverse_inertia_.push_back(1.0 / inertia.x());
+  template_is_centred_sphere_.push_back(clump_template.sphere_count() == 1 && clump_template.sphere_offsets[0].isZero(0.0));
   templates_.push_back(std::move(clump_template));
   return templates_.size() - 1;
 }
@@ -114,6 +121,12 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
 }
 
+const ContactHistory* Engine::find_sphere_contact(const ContactKey& key) const {
+  for (std::size_t k = 0; k < pair_keys_.size(); ++k)
+    if (pair_touching_[k] && pair_keys_[k] == key) return &pair_history_[k];
+  return nullptr;
+}
+
 const NeighbourList& Engine::neighbour_list() const {
   if (!neighbours_) throw std::logic_error("Engine::neighbour_list: no list before the first step");
   return *neighbours_;
@@ -146,19 +159,36 @@ void Engine::run(std::uint64_t steps) {
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
 void Engine::kick(double half_step) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
-    particles_.velocity[p] += (half_step / t.mass) * particles_.force[p];
+    const std::size_t k = particles_.template_index[p];
+    const ClumpTemplate& t = templates_[k];
+    particles_.velocity[p] += (half_step * template_inverse_mass_[k]) * particles_.force[p];
     particles_.angular_momentum[p] += half_step * particles_.torque[p];
-    particles_.angular_velocity[p] =
-        angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+    if (template_is_isotropic_[k]) {
+      particles_.angular_velocity[p] = template_inverse_inertia_[k] * particles_.angular_momentum[p];  // ω = L/I
+    } else {
+      particles_.angular_velocity[p] =
+          angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+    }
   }
 }
 
 // x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
+// An isotropic body (a sphere) turns about its fixed L at the constant rate ω = L/I: the exact free rotation,
+// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation.
 void Engine::drift(double step) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    const std::size_t k = particles_.template_index[p];
+    const ClumpTemplate& t = templates_[k];
     particles_.position[p] += step * particles_.velocity[p];
+    if (template_is_isotropic_[k]) {
+      const Eigen::Vector3d& omega = particles_.angular_velocity[p];
+      if (omega.x() != 0.0 || omega.y() != 0.0 || omega.z() != 0.0) {
+        const double rate = omega.norm();
+        const Eigen::Quaterniond turn(Eigen::AngleAxisd(rate * step, omega / rate));
+        particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
+      }
+      continue;
+    }
     no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
     particles_.angular_velocity[p] =
         angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
@@ -169,7 +199,12 @@ void Engine::drift(double step) {
 void Engine::update_spheres() {
   std::size_t s = 0;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    const std::size_t k = particles_.template_index[p];
+    if (template_is_centred_sphere_[k]) {
+      spheres_.position[s++] = particles_.position[p];
+      continue;
+    }
+    const ClumpTemplate& t = templates_[k];
     const Eigen::Matrix3d rotation = particles_.orientation[p].toRotationMatrix();
     for (const Eigen::Vector3d& offset : t.sphere_offsets) spheres_.position[s++] = particles_.position[p] + rotation * offset;
   }
@@ -186,7 +221,9 @@ void Engine::compute_forces(bool update_history) {
     particles_.torque[p].setZero();
   }
   elastic_energy_ = 0.0;
-  for (const auto& [a, b] : neighbours_->pairs()) add_sphere_contact(a, b, update_history);
+  sphere_contact_count_ = 0;
+  const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
+  for (std::size_t k = 0; k < pairs.size(); ++k) add_sphere_contact(k, pairs[k].first, pairs[k].second, update_history);
   wall_poses_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
@@ -200,11 +237,29 @@ void Engine::compute_forces(bool update_history) {
       for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
     }
   }
-  sphere_history_.end_pass();
   wall_history_.end_pass();
 }
 
+// Fast screen first: a double is ±inf or NaN exactly when its exponent bits are all ones; an integer OR
+// over the raw state (vectorisable) says whether any value is, and only then is the culprit searched for.
+namespace {
+template <class Vectors>
+bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
+  constexpr std::uint64_t exponent = 0x7FF0000000000000ULL;
+  const std::size_t n = vectors.size() * doubles_per_entry;
+  const auto* data = reinterpret_cast<const double*>(vectors.data());
+  std::uint64_t bad = 0;
+  for (std::size_t k = 0; k < n; ++k) bad |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>(data[k]) & exponent) == exponent);
+  return bad != 0;
+}
+}  // namespace
+
 void Engine::check_finite(std::uint64_t step) const {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
+  if (!any_non_finite(particles_.position, 3) && !any_non_finite(particles_.velocity, 3) &&
+      !any_non_finite(particles_.force, 3) && !any_non_finite(particles_.torque, 3) &&
+      !any_non_finite(particles_.angular_momentum, 3) && !any_non_finite(particles_.orientation, 4))
+    return;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
     if (!particles_.position[p].allFinite()) what = "position";
@@ -258,7 +313,26 @@ void Engine::build_neighbours() {
     }
     neighbours_.emplace(skin);
   }
+  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed).
+  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> carried;
+  carried.reserve(sphere_contact_count_);
+  for (std::size_t k = 0; k < pair_keys_.size(); ++k)
+    if (pair_touching_[k]) carried.emplace(pair_keys_[k], pair_history_[k]);
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
+  const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
+  pair_keys_.resize(pairs.size());
+  pair_history_.assign(pairs.size(), ContactHistory{});
+  pair_touching_.assign(pairs.size(), 0);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const SphereId a = spheres_.id[pairs[k].first];
+    const SphereId b = spheres_.id[pairs[k].second];
+    pair_keys_[k] = a < b ? ContactKey{a, b} : ContactKey{b, a};
+    if (carried.empty()) continue;
+    if (const auto it = carried.find(pair_keys_[k]); it != carried.end()) {
+      pair_history_[k] = it->second;
+      pair_touching_[k] = 1;
+    }
+  }
   wall_candidates_.resize(walls_.size());
   wall_triangle_start_.resize(walls_.size());
   wall_triangles_.resize(walls_.size());
@@ -270,12 +344,18 @@ void Engine::build_neighbours() {
 // Contacts. The normal n points from the second body to the first; the contact point is the middle of
 // the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
 
-void Engine::add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history) {
+void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history) {
   if (spheres_.id[a] > spheres_.id[b]) std::swap(a, b);  // history frame: first = smaller sphere id
   const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
   const double radius_sum = spheres_.radius[a] + spheres_.radius[b];
   const double distance_squared = separation.squaredNorm();
-  if (distance_squared >= radius_sum * radius_sum) return;
+  if (distance_squared >= radius_sum * radius_sum) {
+    if (pair_touching_[pair]) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
+      pair_history_[pair] = ContactHistory{};
+      pair_touching_[pair] = 0;
+    }
+    return;
+  }
   const double distance = std::sqrt(distance_squared);
   const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation / distance) : Eigen::Vector3d::UnitX();
 
@@ -295,7 +375,9 @@ void Engine::add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_hi
                               (particles_.velocity[pb] + particles_.angular_velocity[pb].cross(arm_b));
   contact.relative_angular_velocity = particles_.angular_velocity[pa] - particles_.angular_velocity[pb];
 
-  ContactHistory& history = sphere_history_.touch({spheres_.id[a], spheres_.id[b]});
+  ContactHistory& history = pair_history_[pair];
+  pair_touching_[pair] = 1;
+  ++sphere_contact_count_;
   const ContactForces f = hertz_mindlin(contact, materials_.pair(ta.material, tb.material), settings_.contact,
                                         settings_.time_step, update_history, history);
   particles_.force[pa] += f.force;

@@ -6,7 +6,8 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace clumpflow::dem {
 
@@ -50,42 +51,93 @@ struct ContactHistory {
 
 /// Histories of one kind of contact across force passes: touch() every touching contact during a
 /// pass, then end_pass(); contacts not touched in the pass are forgotten.
+/// Two open-addressing hash tables (this pass, last pass) with linear probing: no allocation per contact or
+/// per pass once the tables have grown to the contact count. A reference from touch() or a pointer from find()
+/// stays valid until the next touch() or end_pass().
 class ContactHistoryStore {
  public:
   /// The history of `key` carried from the previous pass (or a fresh one), stored for this pass.
-  ContactHistory& touch(const ContactKey& key) {
-    auto [it, inserted] = current_.try_emplace(key);
-    if (inserted) {
-      if (const auto old = previous_.find(key); old != previous_.end()) it->second = old->second;
-    }
-    return it->second;
-  }
+  ContactHistory& touch(const ContactKey& key) { return touch(key, nullptr); }
   /// As touch(key), but a contact new in this pass starts from `carried` (if not null) instead of a fresh
   /// history: a contact that moved to another key (a sphere sliding onto the next mesh triangle) keeps its springs.
   ContactHistory& touch(const ContactKey& key, const ContactHistory* carried) {
-    auto [it, inserted] = current_.try_emplace(key);
+    bool inserted = false;
+    ContactHistory& history = current_.insert(key, inserted);
     if (inserted) {
-      if (const auto old = previous_.find(key); old != previous_.end()) it->second = old->second;
-      else if (carried != nullptr) it->second = *carried;
+      if (const ContactHistory* old = previous_.find(key)) history = *old;
+      else if (carried != nullptr) history = *carried;
     }
-    return it->second;
+    return history;
   }
   /// Ends a pass: this pass's contacts become the carried ones.
   void end_pass() {
-    previous_.swap(current_);
+    std::swap(previous_, current_);
     current_.clear();
   }
   /// History of the last completed pass, or nullptr.
-  [[nodiscard]] const ContactHistory* find(const ContactKey& key) const {
-    const auto it = previous_.find(key);
-    return it == previous_.end() ? nullptr : &it->second;
-  }
+  [[nodiscard]] const ContactHistory* find(const ContactKey& key) const { return previous_.find(key); }
   /// Number of contacts of the last completed pass.
   [[nodiscard]] std::size_t size() const { return previous_.size(); }
 
  private:
-  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> previous_;
-  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> current_;
+  class Table {
+   public:
+    [[nodiscard]] std::size_t size() const { return used_.size(); }
+    [[nodiscard]] const ContactHistory* find(const ContactKey& key) const {
+      if (slots_.empty()) return nullptr;
+      for (std::size_t i = ContactKeyHash{}(key) & mask_;; i = (i + 1) & mask_) {
+        const Slot& slot = slots_[i];
+        if (!slot.occupied) return nullptr;
+        if (slot.key == key) return &slot.history;
+      }
+    }
+    ContactHistory& insert(const ContactKey& key, bool& inserted) {
+      if (2 * (used_.size() + 1) > slots_.size()) grow();
+      for (std::size_t i = ContactKeyHash{}(key) & mask_;; i = (i + 1) & mask_) {
+        Slot& slot = slots_[i];
+        if (!slot.occupied) {
+          slot.occupied = true;
+          slot.key = key;
+          slot.history = ContactHistory{};
+          used_.push_back(static_cast<std::uint32_t>(i));
+          inserted = true;
+          return slot.history;
+        }
+        if (slot.key == key) {
+          inserted = false;
+          return slot.history;
+        }
+      }
+    }
+    void clear() {
+      for (const std::uint32_t i : used_) slots_[i].occupied = false;
+      used_.clear();
+    }
+
+   private:
+    struct Slot {
+      ContactKey key;
+      ContactHistory history;
+      bool occupied = false;
+    };
+    void grow() {
+      std::vector<Slot> old;
+      old.swap(slots_);
+      slots_.assign(old.empty() ? 64 : 2 * old.size(), Slot{});
+      mask_ = slots_.size() - 1;
+      used_.clear();
+      for (const Slot& slot : old) {
+        if (!slot.occupied) continue;
+        bool inserted = false;
+        insert(slot.key, inserted) = slot.history;
+      }
+    }
+    std::vector<Slot> slots_;
+    std::vector<std::uint32_t> used_;
+    std::size_t mask_ = 0;
+  };
+  Table previous_;
+  Table current_;
 };
 
 }  // namespace clumpflow::dem

@@ -114,9 +114,10 @@ class Engine {
   /// Σ (x × m v + L) about the origin.
   [[nodiscard]] Eigen::Vector3d angular_momentum() const;
   /// Touching sphere–sphere and sphere–wall contacts of the last force pass.
-  [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_history_.size(); }
+  [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_contact_count_; }
   [[nodiscard]] std::size_t wall_contact_count() const { return wall_history_.size(); }
-  [[nodiscard]] const ContactHistoryStore& sphere_contacts() const { return sphere_history_; }
+  /// History of the touching sphere pair `key` (smaller sphere id first) of the last force pass, or nullptr.
+  [[nodiscard]] const ContactHistory* find_sphere_contact(const ContactKey& key) const;
   [[nodiscard]] const ContactHistoryStore& wall_contacts() const { return wall_history_; }
 
   /// Time-step report against the templates and walls present, at impact velocity v (m/s).
@@ -133,7 +134,7 @@ class Engine {
 
   void rebuild_sphere_arrays();
   void build_neighbours();
-  void add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history);
+  void add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history);
   void build_wall_candidates(std::size_t wall);
   void update_wall_candidates();
   void add_wall_contact(std::uint32_t sphere, std::size_t wall, bool update_history);
@@ -159,7 +160,17 @@ class Engine {
   double force_time_ = 0.0;                   // s, the time the current force pass evaluates
   MeshContactScratch mesh_scratch_;
   std::vector<MeshContactRegion> mesh_regions_;
-  ContactHistoryStore sphere_history_;
+  // Sphere-pair histories live beside the neighbour list (entry k belongs to pair k, first = smaller sphere id)
+  // and move to the new list by their id keys when it is rebuilt: no hashing in the force loop.
+  std::vector<ContactKey> pair_keys_;
+  std::vector<ContactHistory> pair_history_;
+  std::vector<std::uint8_t> pair_touching_;
+  std::size_t sphere_contact_count_ = 0;
+  // Per template: one sphere at the centre of mass (x_s = x), isotropic inertia (exact free rotation).
+  std::vector<std::uint8_t> template_is_centred_sphere_;
+  std::vector<std::uint8_t> template_is_isotropic_;
+  std::vector<double> template_inverse_mass_;     // 1/M, 1/kg
+  std::vector<double> template_inverse_inertia_;  // 1/I_1, used when isotropic
   ContactHistoryStore wall_history_;
   double elastic_energy_ = 0.0;
   double time_ = 0.0;
