@@ -51,6 +51,7 @@ inline std::unique_ptr<dem::Engine> make_settling_engine(const SettlingScene& sc
   dem::EngineSettings settings;
   settings.time_step = 1e-5;
   settings.gravity = Eigen::Vector3d(0, 0, -9.81);
+  settings.spatial_sorting = true;  // locality of the contact loops (same physics)
   auto engine = std::make_unique<dem::Engine>(materials, settings);
   const std::size_t t = scene.name == "tori" ? engine->add_template(dem::make_clump_template(torus_clump(), materials, m))
                                              : engine->add_template(dem::make_sphere_template(1.5e-3, materials, m));

@@ -10,6 +10,7 @@
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
+#include "hertz_mindlin_inline.hpp"
 
 namespace clumpflow::dem {
 namespace {
@@ -140,7 +141,7 @@ void Engine::step() {
   const double h = settings_.time_step;
   kick(0.5 * h);
   drift(h);
-  check_finite(step_count_ + 1);  // before a non-finite position reaches the neighbour search
+  check_finite(step_count_ + 1, true);  // before a non-finite position reaches the neighbour search
   update_spheres();
   force_time_ = time_ + h;
   update_neighbours();
@@ -148,7 +149,7 @@ void Engine::step() {
   kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite(step_count_);
+  check_finite(step_count_, false);
 }
 
 void Engine::run(std::uint64_t steps) {
@@ -222,8 +223,8 @@ void Engine::compute_forces(bool update_history) {
   }
   elastic_energy_ = 0.0;
   sphere_contact_count_ = 0;
-  const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
-  for (std::size_t k = 0; k < pairs.size(); ++k) add_sphere_contact(k, pairs[k].first, pairs[k].second, update_history);
+  for (std::size_t k = 0; k < contact_pairs_.size(); ++k)
+    add_sphere_contact(k, contact_pairs_[k].first, contact_pairs_[k].second, update_history);
   wall_poses_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
@@ -254,8 +255,9 @@ bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
 }
 }  // namespace
 
-void Engine::check_finite(std::uint64_t step) const {
+void Engine::check_finite(std::uint64_t step, bool positions_only) const {
   static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
+  if (positions_only && !any_non_finite(particles_.position, 3)) return;
   if (!any_non_finite(particles_.position, 3) && !any_non_finite(particles_.velocity, 3) &&
       !any_non_finite(particles_.force, 3) && !any_non_finite(particles_.torque, 3) &&
       !any_non_finite(particles_.angular_momentum, 3) && !any_non_finite(particles_.orientation, 4))
@@ -301,6 +303,13 @@ void Engine::rebuild_sphere_arrays() {
     }
   }
   spheres_.position.assign(spheres_.id.size(), Eigen::Vector3d::Zero());
+  sphere_mass_.resize(spheres_.size());
+  sphere_material_.resize(spheres_.size());
+  for (std::size_t k = 0; k < spheres_.size(); ++k) {
+    const ClumpTemplate& t = templates_[particles_.template_index[spheres_.owner[k]]];
+    sphere_mass_[k] = t.mass;
+    sphere_material_[k] = t.material;
+  }
 }
 
 void Engine::build_neighbours() {
@@ -313,6 +322,11 @@ void Engine::build_neighbours() {
     }
     neighbours_.emplace(skin);
   }
+  if (settings_.spatial_sorting) {
+    sort_particles_spatially();
+    rebuild_sphere_arrays();
+    update_spheres();
+  }
   // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed).
   std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> carried;
   carried.reserve(sphere_contact_count_);
@@ -321,12 +335,14 @@ void Engine::build_neighbours() {
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
   const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
   pair_keys_.resize(pairs.size());
+  contact_pairs_.resize(pairs.size());
   pair_history_.assign(pairs.size(), ContactHistory{});
   pair_touching_.assign(pairs.size(), 0);
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     const SphereId a = spheres_.id[pairs[k].first];
     const SphereId b = spheres_.id[pairs[k].second];
     pair_keys_[k] = a < b ? ContactKey{a, b} : ContactKey{b, a};
+    contact_pairs_[k] = a < b ? pairs[k] : NeighbourList::Pair{pairs[k].second, pairs[k].first};
     if (carried.empty()) continue;
     if (const auto it = carried.find(pair_keys_[k]); it != carried.end()) {
       pair_history_[k] = it->second;
@@ -345,9 +361,10 @@ void Engine::build_neighbours() {
 // the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
 
 void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history) {
-  if (spheres_.id[a] > spheres_.id[b]) std::swap(a, b);  // history frame: first = smaller sphere id
+  // a, b come ordered by sphere id (build_neighbours): the history frame has the smaller id first.
   const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
-  const double radius_sum = spheres_.radius[a] + spheres_.radius[b];
+  const double radius_a = spheres_.radius[a];
+  const double radius_sum = radius_a + spheres_.radius[b];
   const double distance_squared = separation.squaredNorm();
   if (distance_squared >= radius_sum * radius_sum) {
     if (pair_touching_[pair]) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
@@ -361,30 +378,61 @@ void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t
 
   const std::uint32_t pa = spheres_.owner[a];
   const std::uint32_t pb = spheres_.owner[b];
-  const ClumpTemplate& ta = templates_[particles_.template_index[pa]];
-  const ClumpTemplate& tb = templates_[particles_.template_index[pb]];
+  const double mass_a = sphere_mass_[a], mass_b = sphere_mass_[b];
   ContactKinematics contact;
   contact.normal = normal;
   contact.overlap = radius_sum - distance;
-  contact.effective_radius = spheres_.radius[a] * spheres_.radius[b] / radius_sum;
-  contact.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);
-  const Eigen::Vector3d point = spheres_.position[a] - (spheres_.radius[a] - 0.5 * contact.overlap) * normal;
+  contact.effective_radius = radius_a * spheres_.radius[b] / radius_sum;
+  contact.effective_mass = mass_a * mass_b / (mass_a + mass_b);
+  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * contact.overlap) * normal;
   const Eigen::Vector3d arm_a = point - particles_.position[pa];
   const Eigen::Vector3d arm_b = point - particles_.position[pb];
-  contact.relative_velocity = (particles_.velocity[pa] + particles_.angular_velocity[pa].cross(arm_a)) -
-                              (particles_.velocity[pb] + particles_.angular_velocity[pb].cross(arm_b));
-  contact.relative_angular_velocity = particles_.angular_velocity[pa] - particles_.angular_velocity[pb];
+  const Eigen::Vector3d& omega_a = particles_.angular_velocity[pa];
+  const Eigen::Vector3d& omega_b = particles_.angular_velocity[pb];
+  contact.relative_velocity = (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
+  contact.relative_angular_velocity = omega_a - omega_b;
 
   ContactHistory& history = pair_history_[pair];
   pair_touching_[pair] = 1;
   ++sphere_contact_count_;
-  const ContactForces f = hertz_mindlin(contact, materials_.pair(ta.material, tb.material), settings_.contact,
-                                        settings_.time_step, update_history, history);
+  const ContactForces f =
+      detail::hertz_mindlin_inline(contact, materials_.pair(sphere_material_[a], sphere_material_[b]), settings_.contact,
+                                   settings_.time_step, update_history, history);
   particles_.force[pa] += f.force;
   particles_.force[pb] -= f.force;
   particles_.torque[pa] += arm_a.cross(f.force) + f.rolling_torque;
   particles_.torque[pb] -= arm_b.cross(f.force) + f.rolling_torque;
   elastic_energy_ += f.elastic_energy;
+}
+
+// Particles in the order of the cells (edge 2 × the largest bounding radius, z-major) their centres are in:
+// contacting clumps then sit close in memory (cell sorting for locality; Allen & Tildesley 2017, sec. 5.3).
+void Engine::sort_particles_spatially() {
+  const std::size_t n = particles_.size();
+  if (n < 2) return;
+  double reach = 0.0;
+  for (const ClumpTemplate& t : templates_) reach = std::max(reach, t.bounding_radius);
+  Eigen::Vector3d low = particles_.position[0], high = particles_.position[0];
+  for (const Eigen::Vector3d& x : particles_.position) {
+    low = low.cwiseMin(x);
+    high = high.cwiseMax(x);
+  }
+  double edge = std::max(2.0 * reach, 1e-12);
+  const auto count = [&](int k) { return static_cast<std::size_t>(std::floor((high[k] - low[k]) / edge)) + 1; };
+  while (static_cast<double>(count(0)) * static_cast<double>(count(1)) * static_cast<double>(count(2)) > 2.0 * static_cast<double>(n) + 27.0)
+    edge *= 1.26;
+  const std::size_t nx = count(0), ny = count(1), nz = count(2);
+  std::vector<std::uint32_t> cell(n), start(nx * ny * nz + 1, 0), order(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Vector3d c = (particles_.position[p] - low) / edge;
+    const auto ix = std::min(static_cast<std::size_t>(c.x()), nx - 1), iy = std::min(static_cast<std::size_t>(c.y()), ny - 1),
+               iz = std::min(static_cast<std::size_t>(c.z()), nz - 1);
+    cell[p] = static_cast<std::uint32_t>((iz * ny + iy) * nx + ix);
+    ++start[cell[p] + 1];
+  }
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  for (std::size_t p = 0; p < n; ++p) order[start[cell[p]]++] = static_cast<std::uint32_t>(p);
+  particles_.permute(order);
 }
 
 // ---------------------------------------------------------------------------------------------------

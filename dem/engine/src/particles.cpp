@@ -17,6 +17,27 @@ std::size_t Particles::push_back(const ParticleState& state) {
   return index;
 }
 
+namespace {
+template <class T>
+void apply_order(std::vector<T>& values, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  scratch.resize(values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = values[order[i]];
+  values.swap(scratch);
+}
+}  // namespace
+
+void Particles::permute(const std::vector<std::uint32_t>& order) {
+  std::vector<ParticleId> ids;
+  apply_order(id, order, ids);
+  std::vector<std::size_t> templates;
+  apply_order(template_index, order, templates);
+  std::vector<Eigen::Vector3d> vectors;
+  for (auto* v : {&position, &velocity, &angular_momentum, &angular_velocity, &force, &torque}) apply_order(*v, order, vectors);
+  std::vector<Eigen::Quaterniond> quaternions;
+  apply_order(orientation, order, quaternions);
+  for (std::size_t i = 0; i < id.size(); ++i) index_of_id_[id[i]] = i;
+}
+
 void Particles::swap_remove(std::size_t index) {
   const std::size_t last = size() - 1;
   index_of_id_.erase(id[index]);

@@ -45,6 +45,10 @@ struct EngineSettings {
   /// Verlet skin, m; <= 0 picks 0.5 × the smallest sphere radius when the first particle is added.
   double neighbour_skin = 0.0;
   ContactSettings contact;
+  /// Reorder the particles by space at every neighbour rebuild, for memory locality in the contact loops.
+  /// Changes particle indices during a run (ids stay), so it is off by default; same physics either way
+  /// (forces are summed in another order: round-off differences only).
+  bool spatial_sorting = false;
 };
 
 /// What is needed to add a particle. The orientation is that of the template's principal frame
@@ -130,7 +134,8 @@ class Engine {
   void update_spheres();
   void update_neighbours();
   void compute_forces(bool update_history);
-  void check_finite(std::uint64_t step) const;
+  void check_finite(std::uint64_t step, bool positions_only) const;
+  void sort_particles_spatially();
 
   void rebuild_sphere_arrays();
   void build_neighbours();
@@ -163,6 +168,9 @@ class Engine {
   // Sphere-pair histories live beside the neighbour list (entry k belongs to pair k, first = smaller sphere id)
   // and move to the new list by their id keys when it is rebuilt: no hashing in the force loop.
   std::vector<ContactKey> pair_keys_;
+  std::vector<NeighbourList::Pair> contact_pairs_;  // the list's pairs, first = smaller sphere id
+  std::vector<double> sphere_mass_;                 // kg, mass of the sphere's clump
+  std::vector<std::size_t> sphere_material_;
   std::vector<ContactHistory> pair_history_;
   std::vector<std::uint8_t> pair_touching_;
   std::size_t sphere_contact_count_ = 0;

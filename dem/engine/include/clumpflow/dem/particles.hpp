@@ -56,6 +56,8 @@ struct Particles {
   /// Removes index by moving the last particle into it.
   void swap_remove(std::size_t index);
   [[nodiscard]] ParticleState state(std::size_t index) const;
+  /// Reorders: the particle at old index order[i] moves to index i (order is a permutation of 0..size-1).
+  void permute(const std::vector<std::uint32_t>& order);
   [[nodiscard]] std::optional<std::size_t> index_of(ParticleId particle) const;
 
  private:
