@@ -241,27 +241,32 @@ void Engine::compute_forces(bool update_history) {
   wall_history_.end_pass();
 }
 
-// Fast screen first: a double is ±inf or NaN exactly when its exponent bits are all ones; an integer OR
-// over the raw state (vectorisable) says whether any value is, and only then is the culprit searched for.
+// Fast screen first: x − x is exactly 0 for a finite x and NaN for ±inf or NaN, so a sum of them over the raw
+// state (four independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
+// the culprit searched for. After the drift the positions and orientations are screened (before the neighbour
+// search sees them), at the end of the step the velocities and angular momenta (a non-finite force or torque
+// reaches them in the last kick).
 namespace {
 template <class Vectors>
 bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
-  constexpr std::uint64_t exponent = 0x7FF0000000000000ULL;
   const std::size_t n = vectors.size() * doubles_per_entry;
   const auto* data = reinterpret_cast<const double*>(vectors.data());
-  std::uint64_t bad = 0;
-  for (std::size_t k = 0; k < n; ++k) bad |= static_cast<std::uint64_t>((std::bit_cast<std::uint64_t>(data[k]) & exponent) == exponent);
-  return bad != 0;
+  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) partial[lane] += data[k + lane] - data[k + lane];
+  for (; k < n; ++k) partial[0] += data[k] - data[k];
+  return !(partial[0] + partial[1] + partial[2] + partial[3] == 0.0);
 }
 }  // namespace
 
-void Engine::check_finite(std::uint64_t step, bool positions_only) const {
+void Engine::check_finite(std::uint64_t step, bool after_drift) const {
   static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
-  if (positions_only && !any_non_finite(particles_.position, 3)) return;
-  if (!any_non_finite(particles_.position, 3) && !any_non_finite(particles_.velocity, 3) &&
-      !any_non_finite(particles_.force, 3) && !any_non_finite(particles_.torque, 3) &&
-      !any_non_finite(particles_.angular_momentum, 3) && !any_non_finite(particles_.orientation, 4))
-    return;
+  const bool suspect = after_drift
+                           ? any_non_finite(particles_.position, 3) || any_non_finite(particles_.orientation, 4)
+                           : any_non_finite(particles_.velocity, 3) || any_non_finite(particles_.angular_momentum, 3) ||
+                                 any_non_finite(particles_.force, 3) || any_non_finite(particles_.torque, 3);
+  if (!suspect) return;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
     if (!particles_.position[p].allFinite()) what = "position";
@@ -374,7 +379,7 @@ void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t
     return;
   }
   const double distance = std::sqrt(distance_squared);
-  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation / distance) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation * (1.0 / distance)) : Eigen::Vector3d::UnitX();
 
   const std::uint32_t pa = spheres_.owner[a];
   const std::uint32_t pb = spheres_.owner[b];

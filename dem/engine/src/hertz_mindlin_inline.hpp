@@ -15,12 +15,12 @@ inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;
 /// Rotates a vector stored in the previous tangent plane into the current one, keeping its length
 /// (Luding, Granular Matter 10, 2008, 235: projection followed by rescaling).
 inline Eigen::Vector3d rotate_into_tangent_plane(const Eigen::Vector3d& stored, const Eigen::Vector3d& normal) {
-  const double length = stored.norm();
-  if (length == 0.0) return stored;
+  const double length_squared = stored.squaredNorm();
+  if (length_squared == 0.0) return stored;
   const Eigen::Vector3d projected = stored - stored.dot(normal) * normal;
-  const double projected_length = projected.norm();
-  if (projected_length <= 1e-12 * length) return Eigen::Vector3d::Zero();
-  return projected * (length / projected_length);
+  const double projected_squared = projected.squaredNorm();
+  if (projected_squared <= 1e-24 * length_squared) return Eigen::Vector3d::Zero();  // |ξ_p| <= 1e-12 |ξ|
+  return projected * std::sqrt(length_squared / projected_squared);  // length kept
 }
 
 

@@ -134,7 +134,7 @@ class Engine {
   void update_spheres();
   void update_neighbours();
   void compute_forces(bool update_history);
-  void check_finite(std::uint64_t step, bool positions_only) const;
+  void check_finite(std::uint64_t step, bool after_drift) const;
   void sort_particles_spatially();
 
   void rebuild_sphere_arrays();
