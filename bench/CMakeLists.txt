@@ -12,3 +12,7 @@ target_compile_definitions(sphere_curve_report PRIVATE CLUMPFLOW_SHARED_DIR="${P
 # DEM settling benchmark (issue 4 speed target; docs/benchmarks.md). Plain program: prints figures.
 add_executable(dem_settling_benchmark dem_settling_benchmark.cpp)
 target_link_libraries(dem_settling_benchmark PRIVATE clumpflow::options clumpflow::dem_engine fmt::fmt)
+
+# Error against run time for one Hertz contact (docs/dem.md): restitution, contact time, energy vs steps per contact.
+add_executable(dem_contact_resolution_benchmark dem_contact_resolution_benchmark.cpp)
+target_link_libraries(dem_contact_resolution_benchmark PRIVATE clumpflow::options clumpflow::dem_engine fmt::fmt)
