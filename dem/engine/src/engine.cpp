@@ -183,11 +183,22 @@ void Engine::drift(double step) {
     particles_.position[p] += step * particles_.velocity[p];
     if (template_is_isotropic_[k]) {
       const Eigen::Vector3d& omega = particles_.angular_velocity[p];
-      if (omega.x() != 0.0 || omega.y() != 0.0 || omega.z() != 0.0) {
-        const double rate = omega.norm();
-        const Eigen::Quaterniond turn(Eigen::AngleAxisd(rate * step, omega / rate));
-        particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
+      const double x2 = 0.25 * step * step * omega.squaredNorm();  // (θ/2)², θ = |ω| h
+      if (x2 == 0.0) continue;
+      // turn = (cos(θ/2), sin(θ/2) ω/|ω|) = (cos x, (h/2) ω sin(x)/x): Taylor series in x² while x < 0.01
+      // (truncation below 1e-22, i.e. exact in double precision), the library functions otherwise.
+      double cos_half = 0.0, sinc_half = 0.0;
+      if (x2 < 1e-4) {
+        cos_half = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)));
+        sinc_half = 1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0));
+      } else {
+        const double x = std::sqrt(x2);
+        cos_half = std::cos(x);
+        sinc_half = std::sin(x) / x;
       }
+      const Eigen::Vector3d axis_part = (0.5 * step * sinc_half) * omega;
+      const Eigen::Quaterniond turn(cos_half, axis_part.x(), axis_part.y(), axis_part.z());
+      particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
       continue;
     }
     no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
