@@ -48,6 +48,7 @@ std::size_t Engine::add_template(ClumpTemplate clump_template) {
   template_inverse_inertia_.push_back(1.0 / inertia.x());
   template_is_centred_sphere_.push_back(clump_template.sphere_count() == 1 && clump_template.sphere_offsets[0].isZero(0.0));
   templates_.push_back(std::move(clump_template));
+  rebuild_template_pairs();
   return templates_.size() - 1;
 }
 
@@ -120,6 +121,28 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_momentum[*index] =
       dem::angular_momentum_world(particles_.orientation[*index], angular_velocity_world_frame, inertia);
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
+}
+
+// Per template pair: m* of the two clumps and the factors of the Hertz–Mindlin law that do not depend on the
+// contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
+// γ_n = −2√(5/6) β √(S_n m*) = [−2√(5/6) β √(2 E* m*)] (R*δ)^(1/4), γ_t = [−2√(5/6) β √(8 G* m*)] (R*δ)^(1/4).
+void Engine::rebuild_template_pairs() {
+  const std::size_t n = templates_.size();
+  template_pairs_.assign(n * n, TemplatePairConstants{});
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) {
+      const PairCoefficients& pair = materials_.pair(templates_[a].material, templates_[b].material);
+      const double mass = templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass);
+      TemplatePairConstants& c = template_pairs_[a * n + b];
+      c.friction = pair.friction;
+      c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
+      c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
+      c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
+      c.tangential_damping = settings_.contact.tangential_damping
+                                 ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
+                                 : 0.0;
+      c.effective_mass = mass;
+    }
 }
 
 const ContactHistory* Engine::find_sphere_contact(const ContactKey& key) const {
@@ -319,13 +342,8 @@ void Engine::rebuild_sphere_arrays() {
     }
   }
   spheres_.position.assign(spheres_.id.size(), Eigen::Vector3d::Zero());
-  sphere_mass_.resize(spheres_.size());
-  sphere_material_.resize(spheres_.size());
-  for (std::size_t k = 0; k < spheres_.size(); ++k) {
-    const ClumpTemplate& t = templates_[particles_.template_index[spheres_.owner[k]]];
-    sphere_mass_[k] = t.mass;
-    sphere_material_[k] = t.material;
-  }
+  sphere_template_.resize(spheres_.size());
+  for (std::size_t k = 0; k < spheres_.size(); ++k) sphere_template_[k] = particles_.template_index[spheres_.owner[k]];
 }
 
 void Engine::build_neighbours() {
@@ -394,31 +412,70 @@ void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t
 
   const std::uint32_t pa = spheres_.owner[a];
   const std::uint32_t pb = spheres_.owner[b];
-  const double mass_a = sphere_mass_[a], mass_b = sphere_mass_[b];
-  ContactKinematics contact;
-  contact.normal = normal;
-  contact.overlap = radius_sum - distance;
-  contact.effective_radius = radius_a * spheres_.radius[b] / radius_sum;
-  contact.effective_mass = mass_a * mass_b / (mass_a + mass_b);
-  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * contact.overlap) * normal;
+  const TemplatePairConstants& constants = template_pairs_[sphere_template_[a] * templates_.size() + sphere_template_[b]];
+  const double overlap = radius_sum - distance;
+  const double effective_radius = radius_a * spheres_.radius[b] / radius_sum;
+  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * overlap) * normal;
   const Eigen::Vector3d arm_a = point - particles_.position[pa];
   const Eigen::Vector3d arm_b = point - particles_.position[pb];
   const Eigen::Vector3d& omega_a = particles_.angular_velocity[pa];
   const Eigen::Vector3d& omega_b = particles_.angular_velocity[pb];
-  contact.relative_velocity = (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
-  contact.relative_angular_velocity = omega_a - omega_b;
+  const Eigen::Vector3d relative_velocity =
+      (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
 
   ContactHistory& history = pair_history_[pair];
   pair_touching_[pair] = 1;
   ++sphere_contact_count_;
-  const ContactForces f =
-      detail::hertz_mindlin_inline(contact, materials_.pair(sphere_material_[a], sphere_material_[b]), settings_.contact,
-                                   settings_.time_step, update_history, history);
-  particles_.force[pa] += f.force;
-  particles_.force[pb] -= f.force;
-  particles_.torque[pa] += arm_a.cross(f.force) + f.rolling_torque;
-  particles_.torque[pb] -= arm_b.cross(f.force) + f.rolling_torque;
-  elastic_energy_ += f.elastic_energy;
+  Eigen::Vector3d force;
+  Eigen::Vector3d rolling_torque = Eigen::Vector3d::Zero();
+  if (settings_.contact.rolling == RollingModel::none) {
+    // hertz_mindlin() without rolling resistance, with the per-template-pair factors (same law, same order of
+    // operations up to the factoring of the damping square roots).
+    const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
+    const double quarter_power = std::sqrt(sqrt_radius_overlap);  // (R*δ)^(1/4)
+    const double normal_velocity = relative_velocity.dot(normal);
+    const double elastic_force = constants.normal_stiffness * sqrt_radius_overlap * overlap;
+    double normal_force = elastic_force - constants.normal_damping * quarter_power * normal_velocity;
+    if (settings_.contact.limit_normal_force && normal_force < 0.0) normal_force = 0.0;
+    elastic_energy_ += 0.4 * elastic_force * overlap;
+    const Eigen::Vector3d tangential_velocity = relative_velocity - normal_velocity * normal;
+    Eigen::Vector3d xi = history.tangential_displacement;
+    if (update_history) xi = detail::rotate_into_tangent_plane(xi, normal) + tangential_velocity * settings_.time_step;
+    const double tangential_stiffness = constants.tangential_stiffness * sqrt_radius_overlap;
+    const double friction_limit = constants.friction * std::abs(normal_force);
+    Eigen::Vector3d tangential_force = -tangential_stiffness * xi;
+    const double spring_force = tangential_force.norm();
+    if (friction_limit <= 0.0) {
+      tangential_force.setZero();
+      xi.setZero();
+    } else if (spring_force > friction_limit) {
+      tangential_force *= friction_limit / spring_force;
+      xi = -tangential_force / tangential_stiffness;
+    } else {
+      tangential_force -= (constants.tangential_damping * quarter_power) * tangential_velocity;
+    }
+    if (update_history) history.tangential_displacement = xi;
+    force = normal_force * normal + tangential_force;
+  } else {
+    ContactKinematics contact;
+    contact.normal = normal;
+    contact.overlap = overlap;
+    contact.effective_radius = effective_radius;
+    contact.effective_mass = constants.effective_mass;
+    contact.relative_velocity = relative_velocity;
+    contact.relative_angular_velocity = omega_a - omega_b;
+    const PairCoefficients& coefficients =
+        materials_.pair(templates_[sphere_template_[a]].material, templates_[sphere_template_[b]].material);
+    const ContactForces f = detail::hertz_mindlin_inline(contact, coefficients, settings_.contact,
+                                                         settings_.time_step, update_history, history);
+    force = f.force;
+    rolling_torque = f.rolling_torque;
+    elastic_energy_ += f.elastic_energy;
+  }
+  particles_.force[pa] += force;
+  particles_.force[pb] -= force;
+  particles_.torque[pa] += arm_a.cross(force) + rolling_torque;
+  particles_.torque[pb] -= arm_b.cross(force) + rolling_torque;
 }
 
 // Particles in the order of the cells (edge 2 × the largest bounding radius, z-major) their centres are in:

@@ -136,6 +136,7 @@ class Engine {
   void compute_forces(bool update_history);
   void check_finite(std::uint64_t step, bool after_drift) const;
   void sort_particles_spatially();
+  void rebuild_template_pairs();
 
   void rebuild_sphere_arrays();
   void build_neighbours();
@@ -169,8 +170,16 @@ class Engine {
   // and move to the new list by their id keys when it is rebuilt: no hashing in the force loop.
   std::vector<ContactKey> pair_keys_;
   std::vector<NeighbourList::Pair> contact_pairs_;  // the list's pairs, first = smaller sphere id
-  std::vector<double> sphere_mass_;                 // kg, mass of the sphere's clump
-  std::vector<std::size_t> sphere_material_;
+  std::vector<std::size_t> sphere_template_;        // template of the sphere's clump
+  struct TemplatePairConstants {
+    double friction = 0.0;              // μ
+    double effective_mass = 0.0;        // m* of the two clumps, kg
+    double normal_stiffness = 0.0;      // 4/3 E*
+    double tangential_stiffness = 0.0;  // 8 G*
+    double normal_damping = 0.0;        // −2√(5/6) β √(2 E* m*)
+    double tangential_damping = 0.0;    // −2√(5/6) β √(8 G* m*), 0 without tangential damping
+  };
+  std::vector<TemplatePairConstants> template_pairs_;  // templates² entries
   std::vector<ContactHistory> pair_history_;
   std::vector<std::uint8_t> pair_touching_;
   std::size_t sphere_contact_count_ = 0;
