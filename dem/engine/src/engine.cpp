@@ -1,29 +1,21 @@
 #include "clumpflow/dem/engine.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
+#include "hertz_mindlin_inline.hpp"
 
 namespace clumpflow::dem {
 namespace {
 
 std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
-
-/// True if a sphere centred at `centre` of radius `radius` may touch the wall before it moves by `skin`.
-bool wall_candidate(const WallShape& shape, const Eigen::Vector3d& centre, double radius, double skin) {
-  WallShape widened = shape;
-  if (auto* cylinder = std::get_if<CylinderWall>(&widened)) {
-    cylinder->axial_min -= skin;
-    cylinder->axial_max += skin;
-  }
-  const WallProximity proximity = wall_proximity(widened, centre);
-  return proximity.applicable && proximity.distance < radius + skin;
-}
 
 }  // namespace
 
@@ -50,12 +42,21 @@ std::size_t Engine::add_template(ClumpTemplate clump_template) {
     throw_input_error(source, "mass", fmt::format("{} kg, inertia {}", clump_template.mass,
                                                   vector_text(clump_template.principal_inertia)),
                       "a positive finite mass and principal moments");
+  const Eigen::Vector3d& inertia = clump_template.principal_inertia;
+  template_is_isotropic_.push_back(inertia.x() == inertia.y() && inertia.y() == inertia.z());
+  template_inverse_mass_.push_back(1.0 / clump_template.mass);
+  template_inverse_inertia_.push_back(1.0 / inertia.x());
+  template_is_centred_sphere_.push_back(clump_template.sphere_count() == 1 && clump_template.sphere_offsets[0].isZero(0.0));
   templates_.push_back(std::move(clump_template));
+  rebuild_template_pairs();
   return templates_.size() - 1;
 }
 
 std::size_t Engine::add_wall(Wall wall) {
   validate_wall(wall);
+  if (walls_.size() + 1 >= kMaxWalls)
+    throw_input_error(fmt::format("wall '{}'", wall.name), "count", fmt::format("{}", walls_.size() + 1),
+                      fmt::format("fewer than {} walls", kMaxWalls));
   if (wall.material >= materials_.size())
     throw_input_error(fmt::format("wall '{}'", wall.name), "material", fmt::format("{}", wall.material),
                       fmt::format("a material index below {}", materials_.size()));
@@ -122,6 +123,34 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
 }
 
+// Per template pair: m* of the two clumps and the factors of the Hertz–Mindlin law that do not depend on the
+// contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
+// γ_n = −2√(5/6) β √(S_n m*) = [−2√(5/6) β √(2 E* m*)] (R*δ)^(1/4), γ_t = [−2√(5/6) β √(8 G* m*)] (R*δ)^(1/4).
+void Engine::rebuild_template_pairs() {
+  const std::size_t n = templates_.size();
+  template_pairs_.assign(n * n, TemplatePairConstants{});
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) {
+      const PairCoefficients& pair = materials_.pair(templates_[a].material, templates_[b].material);
+      const double mass = templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass);
+      TemplatePairConstants& c = template_pairs_[a * n + b];
+      c.friction = pair.friction;
+      c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
+      c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
+      c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
+      c.tangential_damping = settings_.contact.tangential_damping
+                                 ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
+                                 : 0.0;
+      c.effective_mass = mass;
+    }
+}
+
+const ContactHistory* Engine::find_sphere_contact(const ContactKey& key) const {
+  for (std::size_t k = 0; k < pair_keys_.size(); ++k)
+    if (pair_touching_[k] && pair_keys_[k] == key) return &pair_history_[k];
+  return nullptr;
+}
+
 const NeighbourList& Engine::neighbour_list() const {
   if (!neighbours_) throw std::logic_error("Engine::neighbour_list: no list before the first step");
   return *neighbours_;
@@ -135,14 +164,15 @@ void Engine::step() {
   const double h = settings_.time_step;
   kick(0.5 * h);
   drift(h);
-  check_finite(step_count_ + 1);  // before a non-finite position reaches the neighbour search
+  check_finite(step_count_ + 1, true);  // before a non-finite position reaches the neighbour search
   update_spheres();
+  force_time_ = time_ + h;
   update_neighbours();
   compute_forces(true);
   kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite(step_count_);
+  check_finite(step_count_, false);
 }
 
 void Engine::run(std::uint64_t steps) {
@@ -153,19 +183,47 @@ void Engine::run(std::uint64_t steps) {
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
 void Engine::kick(double half_step) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
-    particles_.velocity[p] += (half_step / t.mass) * particles_.force[p];
+    const std::size_t k = particles_.template_index[p];
+    const ClumpTemplate& t = templates_[k];
+    particles_.velocity[p] += (half_step * template_inverse_mass_[k]) * particles_.force[p];
     particles_.angular_momentum[p] += half_step * particles_.torque[p];
-    particles_.angular_velocity[p] =
-        angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+    if (template_is_isotropic_[k]) {
+      particles_.angular_velocity[p] = template_inverse_inertia_[k] * particles_.angular_momentum[p];  // ω = L/I
+    } else {
+      particles_.angular_velocity[p] =
+          angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
+    }
   }
 }
 
 // x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
+// An isotropic body (a sphere) turns about its fixed L at the constant rate ω = L/I: the exact free rotation,
+// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation.
 void Engine::drift(double step) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    const std::size_t k = particles_.template_index[p];
+    const ClumpTemplate& t = templates_[k];
     particles_.position[p] += step * particles_.velocity[p];
+    if (template_is_isotropic_[k]) {
+      const Eigen::Vector3d& omega = particles_.angular_velocity[p];
+      const double x2 = 0.25 * step * step * omega.squaredNorm();  // (θ/2)², θ = |ω| h
+      if (x2 == 0.0) continue;
+      // turn = (cos(θ/2), sin(θ/2) ω/|ω|) = (cos x, (h/2) ω sin(x)/x): Taylor series in x² while x < 0.01
+      // (truncation below 1e-22, i.e. exact in double precision), the library functions otherwise.
+      double cos_half = 0.0, sinc_half = 0.0;
+      if (x2 < 1e-4) {
+        cos_half = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)));
+        sinc_half = 1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0));
+      } else {
+        const double x = std::sqrt(x2);
+        cos_half = std::cos(x);
+        sinc_half = std::sin(x) / x;
+      }
+      const Eigen::Vector3d axis_part = (0.5 * step * sinc_half) * omega;
+      const Eigen::Quaterniond turn(cos_half, axis_part.x(), axis_part.y(), axis_part.z());
+      particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
+      continue;
+    }
     no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
     particles_.angular_velocity[p] =
         angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
@@ -176,7 +234,12 @@ void Engine::drift(double step) {
 void Engine::update_spheres() {
   std::size_t s = 0;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
-    const ClumpTemplate& t = templates_[particles_.template_index[p]];
+    const std::size_t k = particles_.template_index[p];
+    if (template_is_centred_sphere_[k]) {
+      spheres_.position[s++] = particles_.position[p];
+      continue;
+    }
+    const ClumpTemplate& t = templates_[k];
     const Eigen::Matrix3d rotation = particles_.orientation[p].toRotationMatrix();
     for (const Eigen::Vector3d& offset : t.sphere_offsets) spheres_.position[s++] = particles_.position[p] + rotation * offset;
   }
@@ -184,6 +247,7 @@ void Engine::update_spheres() {
 
 void Engine::update_neighbours() {
   if (neighbours_->needs_rebuild(spheres_.position)) build_neighbours();
+  else update_wall_candidates();  // moving walls that went further than skin/2
 }
 
 void Engine::compute_forces(bool update_history) {
@@ -192,14 +256,51 @@ void Engine::compute_forces(bool update_history) {
     particles_.torque[p].setZero();
   }
   elastic_energy_ = 0.0;
-  for (const auto& [a, b] : neighbours_->pairs()) add_sphere_contact(a, b, update_history);
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
-  sphere_history_.end_pass();
+  sphere_contact_count_ = 0;
+  for (std::size_t k = 0; k < contact_pairs_.size(); ++k)
+    add_sphere_contact(k, contact_pairs_[k].first, contact_pairs_[k].second, update_history);
+  wall_poses_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
+    if (std::holds_alternative<MeshWall>(walls_[w].shape)) {
+      const std::vector<std::uint32_t>& start = wall_triangle_start_[w];
+      for (std::size_t k = 0; k < wall_candidates_[w].size(); ++k)
+        add_mesh_contacts(wall_candidates_[w][k], w,
+                          std::span<const std::uint32_t>(wall_triangles_[w]).subspan(start[k], start[k + 1] - start[k]),
+                          update_history);
+    } else {
+      for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+    }
+  }
   wall_history_.end_pass();
 }
 
-void Engine::check_finite(std::uint64_t step) const {
+// Fast screen first: x − x is exactly 0 for a finite x and NaN for ±inf or NaN, so a sum of them over the raw
+// state (four independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
+// the culprit searched for. After the drift the positions and orientations are screened (before the neighbour
+// search sees them), at the end of the step the velocities and angular momenta (a non-finite force or torque
+// reaches them in the last kick).
+namespace {
+template <class Vectors>
+bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
+  const std::size_t n = vectors.size() * doubles_per_entry;
+  const auto* data = reinterpret_cast<const double*>(vectors.data());
+  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+  std::size_t k = 0;
+  for (; k + 4 <= n; k += 4)
+    for (std::size_t lane = 0; lane < 4; ++lane) partial[lane] += data[k + lane] - data[k + lane];
+  for (; k < n; ++k) partial[0] += data[k] - data[k];
+  return !(partial[0] + partial[1] + partial[2] + partial[3] == 0.0);
+}
+}  // namespace
+
+void Engine::check_finite(std::uint64_t step, bool after_drift) const {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
+  const bool suspect = after_drift
+                           ? any_non_finite(particles_.position, 3) || any_non_finite(particles_.orientation, 4)
+                           : any_non_finite(particles_.velocity, 3) || any_non_finite(particles_.angular_momentum, 3) ||
+                                 any_non_finite(particles_.force, 3) || any_non_finite(particles_.torque, 3);
+  if (!suspect) return;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
     if (!particles_.position[p].allFinite()) what = "position";
@@ -223,6 +324,7 @@ void Engine::prepare() {
   if (prepared_) return;
   rebuild_sphere_arrays();
   update_spheres();
+  force_time_ = time_;
   build_neighbours();
   compute_forces(false);  // forces of the current state; springs are not advanced (no time passes)
   prepared_ = true;
@@ -240,6 +342,8 @@ void Engine::rebuild_sphere_arrays() {
     }
   }
   spheres_.position.assign(spheres_.id.size(), Eigen::Vector3d::Zero());
+  sphere_template_.resize(spheres_.size());
+  for (std::size_t k = 0; k < spheres_.size(); ++k) sphere_template_[k] = particles_.template_index[spheres_.owner[k]];
 }
 
 void Engine::build_neighbours() {
@@ -252,75 +356,156 @@ void Engine::build_neighbours() {
     }
     neighbours_.emplace(skin);
   }
+  if (settings_.spatial_sorting) {
+    sort_particles_spatially();
+    rebuild_sphere_arrays();
+    update_spheres();
+  }
+  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed).
+  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> carried;
+  carried.reserve(sphere_contact_count_);
+  for (std::size_t k = 0; k < pair_keys_.size(); ++k)
+    if (pair_touching_[k]) carried.emplace(pair_keys_[k], pair_history_[k]);
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
-  wall_candidates_.assign(walls_.size(), {});
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    for (std::size_t s = 0; s < spheres_.size(); ++s)
-      if (wall_candidate(walls_[w].shape, spheres_.position[s], spheres_.radius[s], neighbours_->skin()))
-        wall_candidates_[w].push_back(static_cast<std::uint32_t>(s));
+  const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
+  pair_keys_.resize(pairs.size());
+  contact_pairs_.resize(pairs.size());
+  pair_history_.assign(pairs.size(), ContactHistory{});
+  pair_touching_.assign(pairs.size(), 0);
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const SphereId a = spheres_.id[pairs[k].first];
+    const SphereId b = spheres_.id[pairs[k].second];
+    pair_keys_[k] = a < b ? ContactKey{a, b} : ContactKey{b, a};
+    contact_pairs_[k] = a < b ? pairs[k] : NeighbourList::Pair{pairs[k].second, pairs[k].first};
+    if (carried.empty()) continue;
+    if (const auto it = carried.find(pair_keys_[k]); it != carried.end()) {
+      pair_history_[k] = it->second;
+      pair_touching_[k] = 1;
+    }
+  }
+  wall_candidates_.resize(walls_.size());
+  wall_triangle_start_.resize(walls_.size());
+  wall_triangles_.resize(walls_.size());
+  wall_candidates_time_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) build_wall_candidates(w);
 }
 
 // ---------------------------------------------------------------------------------------------------
 // Contacts. The normal n points from the second body to the first; the contact point is the middle of
 // the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
 
-void Engine::add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history) {
-  if (spheres_.id[a] > spheres_.id[b]) std::swap(a, b);  // history frame: first = smaller sphere id
+void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history) {
+  // a, b come ordered by sphere id (build_neighbours): the history frame has the smaller id first.
   const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
-  const double radius_sum = spheres_.radius[a] + spheres_.radius[b];
+  const double radius_a = spheres_.radius[a];
+  const double radius_sum = radius_a + spheres_.radius[b];
   const double distance_squared = separation.squaredNorm();
-  if (distance_squared >= radius_sum * radius_sum) return;
+  if (distance_squared >= radius_sum * radius_sum) {
+    if (pair_touching_[pair]) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
+      pair_history_[pair] = ContactHistory{};
+      pair_touching_[pair] = 0;
+    }
+    return;
+  }
   const double distance = std::sqrt(distance_squared);
-  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation / distance) : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation * (1.0 / distance)) : Eigen::Vector3d::UnitX();
 
   const std::uint32_t pa = spheres_.owner[a];
   const std::uint32_t pb = spheres_.owner[b];
-  const ClumpTemplate& ta = templates_[particles_.template_index[pa]];
-  const ClumpTemplate& tb = templates_[particles_.template_index[pb]];
-  ContactKinematics contact;
-  contact.normal = normal;
-  contact.overlap = radius_sum - distance;
-  contact.effective_radius = spheres_.radius[a] * spheres_.radius[b] / radius_sum;
-  contact.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);
-  const Eigen::Vector3d point = spheres_.position[a] - (spheres_.radius[a] - 0.5 * contact.overlap) * normal;
+  const TemplatePairConstants& constants = template_pairs_[sphere_template_[a] * templates_.size() + sphere_template_[b]];
+  const double overlap = radius_sum - distance;
+  const double effective_radius = radius_a * spheres_.radius[b] / radius_sum;
+  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * overlap) * normal;
   const Eigen::Vector3d arm_a = point - particles_.position[pa];
   const Eigen::Vector3d arm_b = point - particles_.position[pb];
-  contact.relative_velocity = (particles_.velocity[pa] + particles_.angular_velocity[pa].cross(arm_a)) -
-                              (particles_.velocity[pb] + particles_.angular_velocity[pb].cross(arm_b));
-  contact.relative_angular_velocity = particles_.angular_velocity[pa] - particles_.angular_velocity[pb];
+  const Eigen::Vector3d& omega_a = particles_.angular_velocity[pa];
+  const Eigen::Vector3d& omega_b = particles_.angular_velocity[pb];
+  const Eigen::Vector3d relative_velocity =
+      (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
 
-  ContactHistory& history = sphere_history_.touch({spheres_.id[a], spheres_.id[b]});
-  const ContactForces f = hertz_mindlin(contact, materials_.pair(ta.material, tb.material), settings_.contact,
-                                        settings_.time_step, update_history, history);
-  particles_.force[pa] += f.force;
-  particles_.force[pb] -= f.force;
-  particles_.torque[pa] += arm_a.cross(f.force) + f.rolling_torque;
-  particles_.torque[pb] -= arm_b.cross(f.force) + f.rolling_torque;
-  elastic_energy_ += f.elastic_energy;
+  ContactHistory& history = pair_history_[pair];
+  pair_touching_[pair] = 1;
+  ++sphere_contact_count_;
+  Eigen::Vector3d force;
+  Eigen::Vector3d rolling_torque = Eigen::Vector3d::Zero();
+  if (settings_.contact.rolling == RollingModel::none) {
+    // hertz_mindlin() without rolling resistance, with the per-template-pair factors (same law, same order of
+    // operations up to the factoring of the damping square roots).
+    const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
+    const double quarter_power = std::sqrt(sqrt_radius_overlap);  // (R*δ)^(1/4)
+    const double normal_velocity = relative_velocity.dot(normal);
+    const double elastic_force = constants.normal_stiffness * sqrt_radius_overlap * overlap;
+    double normal_force = elastic_force - constants.normal_damping * quarter_power * normal_velocity;
+    if (settings_.contact.limit_normal_force && normal_force < 0.0) normal_force = 0.0;
+    elastic_energy_ += 0.4 * elastic_force * overlap;
+    const Eigen::Vector3d tangential_velocity = relative_velocity - normal_velocity * normal;
+    Eigen::Vector3d xi = history.tangential_displacement;
+    if (update_history) xi = detail::rotate_into_tangent_plane(xi, normal) + tangential_velocity * settings_.time_step;
+    const double tangential_stiffness = constants.tangential_stiffness * sqrt_radius_overlap;
+    const double friction_limit = constants.friction * std::abs(normal_force);
+    Eigen::Vector3d tangential_force = -tangential_stiffness * xi;
+    const double spring_force = tangential_force.norm();
+    if (friction_limit <= 0.0) {
+      tangential_force.setZero();
+      xi.setZero();
+    } else if (spring_force > friction_limit) {
+      tangential_force *= friction_limit / spring_force;
+      xi = -tangential_force / tangential_stiffness;
+    } else {
+      tangential_force -= (constants.tangential_damping * quarter_power) * tangential_velocity;
+    }
+    if (update_history) history.tangential_displacement = xi;
+    force = normal_force * normal + tangential_force;
+  } else {
+    ContactKinematics contact;
+    contact.normal = normal;
+    contact.overlap = overlap;
+    contact.effective_radius = effective_radius;
+    contact.effective_mass = constants.effective_mass;
+    contact.relative_velocity = relative_velocity;
+    contact.relative_angular_velocity = omega_a - omega_b;
+    const PairCoefficients& coefficients =
+        materials_.pair(templates_[sphere_template_[a]].material, templates_[sphere_template_[b]].material);
+    const ContactForces f = detail::hertz_mindlin_inline(contact, coefficients, settings_.contact,
+                                                         settings_.time_step, update_history, history);
+    force = f.force;
+    rolling_torque = f.rolling_torque;
+    elastic_energy_ += f.elastic_energy;
+  }
+  particles_.force[pa] += force;
+  particles_.force[pb] -= force;
+  particles_.torque[pa] += arm_a.cross(force) + rolling_torque;
+  particles_.torque[pb] -= arm_b.cross(force) + rolling_torque;
 }
 
-void Engine::add_wall_contact(std::uint32_t s, std::size_t w, bool update_history) {
-  const WallProximity proximity = wall_proximity(walls_[w].shape, spheres_.position[s]);
-  const double radius = spheres_.radius[s];
-  if (!proximity.applicable || proximity.distance >= radius) return;
-  const std::uint32_t p = spheres_.owner[s];
-  const ClumpTemplate& t = templates_[particles_.template_index[p]];
-  ContactKinematics contact;
-  contact.normal = proximity.normal;
-  contact.overlap = radius - proximity.distance;
-  contact.effective_radius = radius;
-  contact.effective_mass = t.mass;
-  const Eigen::Vector3d point = spheres_.position[s] - (radius - 0.5 * contact.overlap) * proximity.normal;
-  const Eigen::Vector3d arm = point - particles_.position[p];
-  contact.relative_velocity = particles_.velocity[p] + particles_.angular_velocity[p].cross(arm);
-  contact.relative_angular_velocity = particles_.angular_velocity[p];
-
-  ContactHistory& history = wall_history_.touch({spheres_.id[s], static_cast<std::uint64_t>(w)});
-  const ContactForces f = hertz_mindlin(contact, materials_.pair(t.material, walls_[w].material), settings_.contact,
-                                        settings_.time_step, update_history, history);
-  particles_.force[p] += f.force;
-  particles_.torque[p] += arm.cross(f.force) + f.rolling_torque;
-  elastic_energy_ += f.elastic_energy;
+// Particles in the order of the cells (edge 2 × the largest bounding radius, z-major) their centres are in:
+// contacting clumps then sit close in memory (cell sorting for locality; Allen & Tildesley 2017, sec. 5.3).
+void Engine::sort_particles_spatially() {
+  const std::size_t n = particles_.size();
+  if (n < 2) return;
+  double reach = 0.0;
+  for (const ClumpTemplate& t : templates_) reach = std::max(reach, t.bounding_radius);
+  Eigen::Vector3d low = particles_.position[0], high = particles_.position[0];
+  for (const Eigen::Vector3d& x : particles_.position) {
+    low = low.cwiseMin(x);
+    high = high.cwiseMax(x);
+  }
+  double edge = std::max(2.0 * reach, 1e-12);
+  const auto count = [&](int k) { return static_cast<std::size_t>(std::floor((high[k] - low[k]) / edge)) + 1; };
+  while (static_cast<double>(count(0)) * static_cast<double>(count(1)) * static_cast<double>(count(2)) > 2.0 * static_cast<double>(n) + 27.0)
+    edge *= 1.26;
+  const std::size_t nx = count(0), ny = count(1), nz = count(2);
+  std::vector<std::uint32_t> cell(n), start(nx * ny * nz + 1, 0), order(n);
+  for (std::size_t p = 0; p < n; ++p) {
+    const Eigen::Vector3d c = (particles_.position[p] - low) / edge;
+    const auto ix = std::min(static_cast<std::size_t>(c.x()), nx - 1), iy = std::min(static_cast<std::size_t>(c.y()), ny - 1),
+               iz = std::min(static_cast<std::size_t>(c.z()), nz - 1);
+    cell[p] = static_cast<std::uint32_t>((iz * ny + iy) * nx + ix);
+    ++start[cell[p] + 1];
+  }
+  for (std::size_t c = 0; c + 1 < start.size(); ++c) start[c + 1] += start[c];
+  for (std::size_t p = 0; p < n; ++p) order[start[cell[p]]++] = static_cast<std::uint32_t>(p);
+  particles_.permute(order);
 }
 
 // ---------------------------------------------------------------------------------------------------

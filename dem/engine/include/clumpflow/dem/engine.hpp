@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@
 #include "clumpflow/dem/contact_model.hpp"
 #include "clumpflow/dem/engine_state.hpp"
 #include "clumpflow/dem/material.hpp"
+#include "clumpflow/dem/mesh_wall.hpp"
 #include "clumpflow/dem/neighbour_list.hpp"
 #include "clumpflow/dem/particles.hpp"
 #include "clumpflow/dem/time_step.hpp"
@@ -44,6 +46,10 @@ struct EngineSettings {
   /// Verlet skin, m; <= 0 picks 0.5 × the smallest sphere radius when the first particle is added.
   double neighbour_skin = 0.0;
   ContactSettings contact;
+  /// Reorder the particles by space at every neighbour rebuild, for memory locality in the contact loops.
+  /// Changes particle indices during a run (ids stay), so it is off by default; same physics either way
+  /// (forces are summed in another order: round-off differences only).
+  bool spatial_sorting = false;
 };
 
 /// What is needed to add a particle. The orientation is that of the template's principal frame
@@ -113,9 +119,10 @@ class Engine {
   /// Σ (x × m v + L) about the origin.
   [[nodiscard]] Eigen::Vector3d angular_momentum() const;
   /// Touching sphere–sphere and sphere–wall contacts of the last force pass.
-  [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_history_.size(); }
+  [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_contact_count_; }
   [[nodiscard]] std::size_t wall_contact_count() const { return wall_history_.size(); }
-  [[nodiscard]] const ContactHistoryStore& sphere_contacts() const { return sphere_history_; }
+  /// History of the touching sphere pair `key` (smaller sphere id first) of the last force pass, or nullptr.
+  [[nodiscard]] const ContactHistory* find_sphere_contact(const ContactKey& key) const;
   [[nodiscard]] const ContactHistoryStore& wall_contacts() const { return wall_history_; }
 
   /// Time-step report against the templates and walls present, at impact velocity v (m/s).
@@ -134,12 +141,20 @@ class Engine {
   void update_spheres();
   void update_neighbours();
   void compute_forces(bool update_history);
-  void check_finite(std::uint64_t step) const;
+  void check_finite(std::uint64_t step, bool after_drift) const;
+  void sort_particles_spatially();
+  void rebuild_template_pairs();
 
   void rebuild_sphere_arrays();
   void build_neighbours();
-  void add_sphere_contact(std::uint32_t a, std::uint32_t b, bool update_history);
+  void add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history);
+  void build_wall_candidates(std::size_t wall);
+  void update_wall_candidates();
   void add_wall_contact(std::uint32_t sphere, std::size_t wall, bool update_history);
+  void add_mesh_contacts(std::uint32_t sphere, std::size_t wall, std::span<const std::uint32_t> triangles,
+                         bool update_history);
+  void apply_wall_contact(std::uint32_t sphere, std::size_t wall, const Eigen::Vector3d& normal, double overlap,
+                          const ContactKey& key, const ContactHistory* carried, bool update_history);
 
   MaterialTable materials_;
   EngineSettings settings_;
@@ -148,8 +163,39 @@ class Engine {
   Particles particles_;
   Spheres spheres_;
   std::optional<NeighbourList> neighbours_;
-  std::vector<std::vector<std::uint32_t>> wall_candidates_;  // per wall: spheres within r + skin at build
-  ContactHistoryStore sphere_history_;
+  // Per wall: spheres within r + skin at the last candidate build, and (mesh walls) for candidate k its
+  // triangles within r + skin: wall_triangles_[w][wall_triangle_start_[w][k] .. wall_triangle_start_[w][k + 1]).
+  std::vector<std::vector<std::uint32_t>> wall_candidates_;
+  std::vector<std::vector<std::uint32_t>> wall_triangle_start_;
+  std::vector<std::vector<std::uint32_t>> wall_triangles_;
+  std::vector<double> wall_candidates_time_;  // s, when each wall's candidates were built
+  std::vector<WallPose> wall_poses_;          // at the time of the current force pass
+  double force_time_ = 0.0;                   // s, the time the current force pass evaluates
+  MeshContactScratch mesh_scratch_;
+  std::vector<MeshContactRegion> mesh_regions_;
+  // Sphere-pair histories live beside the neighbour list (entry k belongs to pair k, first = smaller sphere id;
+  // the list is sorted by sphere indices, neighbour_list.hpp) and move to the new list by their id keys when it
+  // is rebuilt: no hashing in the force loop. export_state/restore_state read and refill them (engine_state.cpp).
+  std::vector<ContactKey> pair_keys_;
+  std::vector<NeighbourList::Pair> contact_pairs_;  // the list's pairs, first = smaller sphere id
+  std::vector<std::size_t> sphere_template_;        // template of the sphere's clump
+  struct TemplatePairConstants {
+    double friction = 0.0;              // μ
+    double effective_mass = 0.0;        // m* of the two clumps, kg
+    double normal_stiffness = 0.0;      // 4/3 E*
+    double tangential_stiffness = 0.0;  // 8 G*
+    double normal_damping = 0.0;        // −2√(5/6) β √(2 E* m*)
+    double tangential_damping = 0.0;    // −2√(5/6) β √(8 G* m*), 0 without tangential damping
+  };
+  std::vector<TemplatePairConstants> template_pairs_;  // templates² entries
+  std::vector<ContactHistory> pair_history_;
+  std::vector<std::uint8_t> pair_touching_;
+  std::size_t sphere_contact_count_ = 0;
+  // Per template: one sphere at the centre of mass (x_s = x), isotropic inertia (exact free rotation).
+  std::vector<std::uint8_t> template_is_centred_sphere_;
+  std::vector<std::uint8_t> template_is_isotropic_;
+  std::vector<double> template_inverse_mass_;     // 1/M, 1/kg
+  std::vector<double> template_inverse_inertia_;  // 1/I_1, used when isotropic
   ContactHistoryStore wall_history_;
   double elastic_energy_ = 0.0;
   double time_ = 0.0;
