@@ -1,3 +1,3 @@
 clumpflow_add_gtest(dem_scene_unit_tests unit
-  SOURCES scene_reader_test.cpp
+  SOURCES scene_reader_test.cpp wall_readers_test.cpp
   LIBS clumpflow::dem_scene)

@@ -1,6 +1,6 @@
 #pragma once
-/// @brief One reader per wall `type:` of a scene (plane, box, cylinder). A new wall type (cone, triangle mesh)
-/// plugs in with one function and one line in wall_readers(): the function reads its keys from the wall's
+/// @brief One reader per wall `type:` of a scene (plane, box, cylinder, cone, mesh). A new wall type plugs in
+/// with one function and one line in wall_readers(): the function reads its keys from the wall's
 /// node (calling allow_only with its own keys plus "type" and "material") and returns the engine walls.
 #include <cstddef>
 #include <functional>
@@ -30,6 +30,9 @@ struct WallType {
 [[nodiscard]] std::vector<dem::Wall> read_plane_wall(const WallContext& wall);
 [[nodiscard]] std::vector<dem::Wall> read_box_wall(const WallContext& wall);
 [[nodiscard]] std::vector<dem::Wall> read_cylinder_wall(const WallContext& wall);
+[[nodiscard]] std::vector<dem::Wall> read_cone_wall(const WallContext& wall);
+/// `file:` an STL or OFF surface, relative to the scene file's folder.
+[[nodiscard]] std::vector<dem::Wall> read_mesh_wall(const WallContext& wall);
 
 /// Every known wall type, in the order the error message lists them.
 [[nodiscard]] const std::vector<WallType>& wall_readers();
