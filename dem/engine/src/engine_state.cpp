@@ -1,4 +1,5 @@
 // Engine::export_state / restore_state: checkpoints and bit-for-bit restarts (engine_state.hpp).
+#include <algorithm>
 #include <fmt/format.h>
 
 #include "clumpflow/core/input_error.hpp"
@@ -13,7 +14,12 @@ EngineState Engine::export_state() const {
   state.next_id = next_id_;
   state.elastic_energy = elastic_energy_;
   state.particles = particles_;
-  state.sphere_contacts = sphere_history_.sorted_entries();
+  // Touching sphere pairs of the last pass, from their place beside the pair list, sorted by key.
+  state.sphere_contacts.reserve(sphere_contact_count_);
+  for (std::size_t k = 0; k < pair_keys_.size(); ++k)
+    if (pair_touching_[k]) state.sphere_contacts.emplace_back(pair_keys_[k], pair_history_[k]);
+  std::sort(state.sphere_contacts.begin(), state.sphere_contacts.end(),
+            [](const auto& a, const auto& b) { return contact_key_less(a.first, b.first); });
   state.wall_contacts = wall_history_.sorted_entries();
   return state;
 }
@@ -39,7 +45,19 @@ void Engine::restore_state(const EngineState& state) {
   step_count_ = state.step_count;
   next_id_ = state.next_id;
   elastic_energy_ = state.elastic_energy;
-  sphere_history_.restore(state.sphere_contacts);
+  // The sphere-pair histories become the old pair list that build_neighbours carries to the new list by key;
+  // the wall histories go into the store's last pass.
+  for (std::size_t k = 1; k < state.sphere_contacts.size(); ++k)
+    if (!contact_key_less(state.sphere_contacts[k - 1].first, state.sphere_contacts[k].first))
+      throw_input_error(source, "sphere contacts", fmt::format("entry {}", k), "keys sorted and unique");
+  pair_keys_.clear();
+  pair_history_.clear();
+  for (const auto& [key, history] : state.sphere_contacts) {
+    pair_keys_.push_back(key);
+    pair_history_.push_back(history);
+  }
+  pair_touching_.assign(pair_keys_.size(), 1);
+  sphere_contact_count_ = pair_keys_.size();
   wall_history_.restore(state.wall_contacts);
   // Sphere arrays and lists from the restored state; the forces are the restored ones (no force pass here).
   rebuild_sphere_arrays();
