@@ -116,7 +116,7 @@ def main():
                                 label=f"Re {re_text}, {domain}")
                     for r in chosen:
                         axis.annotate(f"D/h={r['resolution']}", (r["wall_seconds"], max(abs(r["error"]), 1e-4) * 100), fontsize=7)
-        axis.set_xlabel(f"wall time (s, {args.ranks} ranks)")
+        axis.set_xlabel("wall time (s; ranks and machine load per case: results.csv)")
         axis.set_ylabel("|c_D error| (%)")
         axis.set_title("Resolved sphere drag: error against run time")
         axis.grid(True, which="both", alpha=0.3)
