@@ -5,9 +5,7 @@
 #include <petscsys.h>
 
 #include <fstream>
-#include <sstream>
 
-#include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/geometry/clump.hpp"
 #include "clumpflow/ibm/aoa_table.hpp"
 
