@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "clumpflow/dem/clump_template.hpp"
 #include "clumpflow/dem/engine.hpp"
 
 namespace clumpflow::dem::test {
@@ -23,6 +24,24 @@ inline Material make_material(const char* name, double youngs_modulus, double po
   m.friction = friction;
   m.rolling_friction = rolling_friction;
   return m;
+}
+
+/// An empty engine for state tests: frictional, damped grains with EPSD2 rolling (material 0), rigid walls
+/// (material 1), gravity, dt = 2 us, and one dimer template (spheres 0.5 and 0.4 mm, 0.6 mm apart).
+inline Engine make_dimer_engine() {
+  MaterialTable materials;
+  materials.add(make_material("grain", 1e7, 0.3, 2000.0, 0.5, 0.5, 0.1));
+  materials.add(make_material("wall", std::numeric_limits<double>::infinity(), 0.3, 0.0, 0.6, 0.4, 0.05));
+  EngineSettings settings;
+  settings.time_step = 2e-6;
+  settings.gravity = {0.0, 0.0, -9.81};
+  settings.contact.rolling = RollingModel::elastic_plastic_spring;
+  Engine engine(materials, settings);
+  geometry::Clump dimer;
+  dimer.name = "dimer";
+  dimer.spheres = {{{-0.3e-3, 0.0, 0.0}, 0.5e-3}, {{0.3e-3, 0.0, 0.0}, 0.4e-3}};
+  engine.add_template(make_clump_template(dimer, engine.materials(), 0));
+  return engine;
 }
 
 /// Closed-form Hertz impact (Johnson, Contact Mechanics 1985, ch. 11), written out here

@@ -15,18 +15,7 @@ namespace {
 /// A frictional, damped, rolling-resistant bed of dimers falling into a box: tangential springs, EPSD2 rolling
 /// springs, wall contacts and neighbour rebuilds all take part.
 Engine make_bed() {
-  MaterialTable materials;
-  materials.add(make_material("grain", 1e7, 0.3, 2000.0, 0.5, 0.5, 0.1));
-  materials.add(make_material("wall", std::numeric_limits<double>::infinity(), 0.3, 0.0, 0.6, 0.4, 0.05));
-  EngineSettings settings;
-  settings.time_step = 2e-6;
-  settings.gravity = {0.0, 0.0, -9.81};
-  settings.contact.rolling = RollingModel::elastic_plastic_spring;
-  Engine engine(materials, settings);
-  geometry::Clump dimer;
-  dimer.name = "dimer";
-  dimer.spheres = {{{-0.3e-3, 0.0, 0.0}, 0.5e-3}, {{0.3e-3, 0.0, 0.0}, 0.4e-3}};
-  engine.add_template(make_clump_template(dimer, engine.materials(), 0));
+  Engine engine = make_dimer_engine();
   for (const Wall& wall : make_box({0, 0, 0}, {0.006, 0.006, 0.02}, 1)) engine.add_wall(wall);
   InsertionRequest request;
   request.count = 40;
