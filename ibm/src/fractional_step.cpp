@@ -1,7 +1,5 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 
-#include <algorithm>
-
 #include "clumpflow/ibm/momentum_operators.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
@@ -15,9 +13,7 @@ constexpr double kPoissonTolerance = 1e-6;
 constexpr double kViscousTolerance = 1e-8;
 
 double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
-  double smallest = layout.cell_width(0, 0);
-  for (int d = 0; d < 3; ++d)
-    for (PetscInt c = 0; c < layout.cells(d); ++c) smallest = std::min(smallest, layout.cell_width(d, c));
+  const double smallest = layout.smallest_cell_width();
   return nu * dt / (smallest * smallest);
 }
 }  // namespace

@@ -191,7 +191,9 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       last = {cf.x(), cf.y(), cf.z(), ct.x(), ct.y(), ct.z()};
       last_control_volume = control_volume.force(solver.velocity(), solver.pressure(), dt) / dynamic_pressure_area;
 
-      if (const auto where = locate_non_finite_velocity(layout, solver.velocity())) {
+      PetscReal largest_speed = 0.0;
+      CLUMPFLOW_PETSC(VecNorm(solver.velocity(), NORM_INFINITY, &largest_speed));
+      if (const auto where = locate_non_finite_velocity(layout, solver.velocity(), largest_speed)) {
         throw RunDiverged(fmt::format("non-finite velocity at step {} (t = {:.4f}): {}", steps, solver.time(), *where));
       }
       if (!std::isfinite(cf.norm()) || !std::isfinite(ct.norm())) {
@@ -203,7 +205,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       if (stats.velocity_reason < 0) {
         throw RunDiverged(fmt::format("viscous solve failed at step {} (KSP reason {})", steps, int(stats.velocity_reason)));
       }
-      if (const double cfl = max_cfl_number(layout, solver.velocity(), dt); cfl > kCflLimit) {
+      if (const double cfl = cfl_bound(layout, largest_speed, dt); cfl > kCflLimit) {
         throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}): lower time.cfl", cfl, kCflLimit, steps, solver.time()));
       }
       if (steps % scene.force_interval == 0) {

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
 
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
@@ -19,10 +18,8 @@ double face_coordinate(const StaggeredLayout& layout, int face_axis, int a, Pets
 
 }  // namespace
 
-std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity) {
-  PetscReal norm = 0.0;
-  CLUMPFLOW_PETSC(VecNorm(velocity, NORM_INFINITY, &norm));
-  if (std::isfinite(norm)) return std::nullopt;
+std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity, double largest_speed) {
+  if (std::isfinite(largest_speed)) return std::nullopt;
   std::string where;
   {
     const StagArrayRead array(layout.face_dm(), velocity);
@@ -48,13 +45,8 @@ std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& lay
   return std::string(buffer[0] ? buffer : "somewhere (not located)");
 }
 
-double max_cfl_number(const StaggeredLayout& layout, Vec velocity, double dt) {
-  PetscReal largest_speed = 0.0;
-  CLUMPFLOW_PETSC(VecNorm(velocity, NORM_INFINITY, &largest_speed));
-  double smallest_cell = std::numeric_limits<double>::infinity();
-  for (int d = 0; d < 3; ++d)
-    for (PetscInt c = 0; c < layout.cells(d); ++c) smallest_cell = std::min(smallest_cell, layout.cell_width(d, c));
-  return largest_speed * dt / smallest_cell;
+double cfl_bound(const StaggeredLayout& layout, double largest_speed, double dt) {
+  return largest_speed * dt / layout.smallest_cell_width();
 }
 
 }  // namespace clumpflow::ibm

@@ -1,5 +1,7 @@
 #include "clumpflow/ibm/staggered_layout.hpp"
 
+#include <algorithm>
+
 #include "clumpflow/ibm/petsc_check.hpp"
 
 namespace clumpflow::ibm {
@@ -39,6 +41,13 @@ StaggeredLayout::~StaggeredLayout() {
 double StaggeredLayout::face_area(int d, const std::array<PetscInt, 3>& cell) const {
   const int a = (d + 1) % 3, b = (d + 2) % 3;
   return cell_width(a, cell[static_cast<std::size_t>(a)]) * cell_width(b, cell[static_cast<std::size_t>(b)]);
+}
+
+double StaggeredLayout::smallest_cell_width() const {
+  double smallest = cell_width(0, 0);
+  for (int d = 0; d < 3; ++d)
+    for (PetscInt c = 0; c < cells(d); ++c) smallest = std::min(smallest, cell_width(d, c));
+  return smallest;
 }
 
 }  // namespace clumpflow::ibm

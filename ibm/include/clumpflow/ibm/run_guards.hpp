@@ -17,10 +17,11 @@ class RunDiverged : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// First non-finite face velocity on any rank, as "u at (x, y, z)"; nullopt when all are finite.
-[[nodiscard]] std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity);
+/// First non-finite face velocity on any rank, as "u at (x, y, z)"; nullopt when `largest_speed` (the velocity's
+/// infinity norm, which is non-finite exactly when an entry is) is finite. Collective when it is not.
+[[nodiscard]] std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity, double largest_speed);
 
-/// max |u| dt / min h over the grid (collective): an upper bound of the CFL number, one vector norm per step.
-[[nodiscard]] double max_cfl_number(const StaggeredLayout& layout, Vec velocity, double dt);
+/// max |u| dt / min h: an upper bound of the CFL number from the velocity's infinity norm.
+[[nodiscard]] double cfl_bound(const StaggeredLayout& layout, double largest_speed, double dt);
 
 }  // namespace clumpflow::ibm

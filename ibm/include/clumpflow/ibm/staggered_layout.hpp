@@ -42,6 +42,8 @@ class StaggeredLayout {
   [[nodiscard]] double cell_volume(PetscInt i, PetscInt j, PetscInt k) const {
     return cell_width(0, i) * cell_width(1, j) * cell_width(2, k);
   }
+  /// The smallest cell width on any axis (the uniform h for body grids).
+  [[nodiscard]] double smallest_cell_width() const;
   /// Area of the face normal to axis d at the low side of cell (i, j, k).
   [[nodiscard]] double face_area(int d, const std::array<PetscInt, 3>& cell) const;
 
