@@ -12,6 +12,7 @@ add_library(clumpflow_ibm
   src/marker_transfer.cpp
   src/direct_forcing.cpp
   src/convergence_monitor.cpp
+  src/shedding_frequency.cpp
   src/ibm_scene.cpp
   src/placed_body.cpp
   src/body_grid.cpp

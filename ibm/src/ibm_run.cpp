@@ -22,6 +22,7 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
 #include "clumpflow/ibm/run_guards.hpp"
+#include "clumpflow/ibm/shedding_frequency.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
@@ -89,6 +90,19 @@ class CoefficientMonitors {
   }
   [[nodiscard]] CoefficientEstimate estimate(std::size_t c) const {
     return end_.mode == EndMode::steady ? steady_[c].estimate() : unsteady_[c].estimate();
+  }
+  /// Unsteady runs: the Strouhal number of the lift over the averaging window of c_D (null otherwise).
+  [[nodiscard]] Json strouhal() const {
+    if (end_.mode != EndMode::unsteady) return nullptr;
+    const double start = estimate(0).window_start;
+    const auto& times = unsteady_[1].times();
+    std::vector<double> t, y, z;
+    for (std::size_t i = 0; i < times.size(); ++i)
+      if (times[i] >= start) t.push_back(times[i]), y.push_back(unsteady_[1].values()[i]), z.push_back(unsteady_[2].values()[i]);
+    const auto shedding = shedding_frequency(t, y, z);
+    if (!shedding) return Json{{"value", nullptr}, {"note", "fewer than two lift cycles in the averaging window"}};
+    return Json{{"value", shedding->strouhal}, {"period", shedding->period}, {"cycles", shedding->cycles},
+                {"lift_rms", shedding->lift_rms}, {"window", {start, times.empty() ? 0.0 : times.back()}}};
   }
 
  private:
@@ -251,6 +265,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     }
     results[names[c]] = estimate_json(estimate);
   }
+  results["strouhal"] = monitors.strouhal();
   results["last_step"] = Json{{"c_d", last[0]}, {"c_l_y", last[1]}, {"c_l_z", last[2]}, {"c_t_x", last[3]}, {"c_t_y", last[4]}, {"c_t_z", last[5]}};
   results["control_volume_last_step"] = Json{{"c_d", last_control_volume.x()}, {"c_l_y", last_control_volume.y()}, {"c_l_z", last_control_volume.z()},
                                              {"relative_difference_c_d", last[0] != 0.0 ? (last_control_volume.x() - last[0]) / last[0] : 0.0}};

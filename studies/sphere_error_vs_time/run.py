@@ -13,6 +13,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
 from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
+from richardson import richardson  # noqa: E402
 
 
 def scene_text(study, re, resolution, domain):
@@ -28,29 +29,11 @@ def scene_text(study, re, resolution, domain):
     )
 
 
-def richardson(points):
-    """c(h) = c_inf + C h^p through three (h, c) points: p by bisection on the ratio of differences."""
-    (h1, c1), (h2, c2), (h3, c3) = sorted(points)  # h1 finest
-    if c2 == c1 or c3 == c2:
-        return None
-    target = (c3 - c2) / (c2 - c1)
-    f = lambda p: (h3 ** p - h2 ** p) / (h2 ** p - h1 ** p) - target
-    low, high = 0.2, 6.0
-    if f(low) * f(high) > 0:
-        return None
-    for _ in range(200):
-        mid = 0.5 * (low + high)
-        low, high = (mid, high) if f(low) * f(mid) > 0 else (low, mid)
-    p = 0.5 * (low + high)
-    constant = (c2 - c1) / (h2 ** p - h1 ** p)
-    return {"order": p, "extrapolated": c1 - constant * h1 ** p}
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--binary", default=DEFAULT_BINARY)
     parser.add_argument("--ranks", type=int, default=2)
-    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere_error_vs_time"))
+    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere"))
     parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
     parser.add_argument("--domains", help="comma-separated subset of the study's domains to run (default: all)")
     parser.add_argument("--resolutions", help="comma-separated subset of the study's resolutions to run (default: all)")
@@ -82,7 +65,7 @@ def main():
                     "c_d_control_volume": s["results"]["control_volume_last_step"]["c_d"],
                     "reference": reference, "error": cd / reference - 1.0,
                 })
-    with open(os.path.join(args.output, "results.csv"), "w", newline="") as f:
+    with open(os.path.join(args.output, "error_vs_time.csv"), "w", newline="") as f:
         if rows:
             writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             writer.writeheader()
@@ -101,7 +84,7 @@ def main():
                     result.update({"re": float(re_text), "domain": domain, "error": result["extrapolated"] / reference - 1.0})
                     extrapolations.append(result)
                     print(f"Richardson Re {re_text} {domain}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), observed order {result['order']:.2f}")
-    with open(os.path.join(args.output, "richardson.json"), "w") as f:
+    with open(os.path.join(args.output, "error_vs_time_richardson.json"), "w") as f:
         json.dump(extrapolations, f, indent=2)
     try:
         import matplotlib
@@ -116,7 +99,7 @@ def main():
                                 label=f"Re {re_text}, {domain}")
                     for r in chosen:
                         axis.annotate(f"D/h={r['resolution']}", (r["wall_seconds"], max(abs(r["error"]), 1e-4) * 100), fontsize=7)
-        axis.set_xlabel("wall time (s; ranks and machine load per case: results.csv)")
+        axis.set_xlabel("wall time (s; ranks and machine load per case: error_vs_time.csv)")
         axis.set_ylabel("|c_D error| (%)")
         axis.set_title("Resolved sphere drag: error against run time")
         axis.grid(True, which="both", alpha=0.3)

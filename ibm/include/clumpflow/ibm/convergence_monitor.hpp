@@ -51,6 +51,8 @@ class UnsteadyMonitor {
   UnsteadyMonitor(double relative_tolerance, double minimum_window) : tolerance_(relative_tolerance), minimum_window_(minimum_window) {}
   void add(double time, double coefficient);
   [[nodiscard]] CoefficientEstimate estimate() const;
+  [[nodiscard]] const std::vector<double>& times() const { return times_; }
+  [[nodiscard]] const std::vector<double>& values() const { return values_; }
 
  private:
   double tolerance_;

@@ -1,0 +1,145 @@
+#!/usr/bin/python3
+"""Resolved sphere drag curve (issue 3): runs `clumpflow ibm` for every (Re, resolution) of study.json in the
+domain chosen for that Re (finished cases are skipped, so a killed study resumes; cases shared with
+studies/sphere_error_vs_time are not rerun), then tabulates c_D with its uncertainty, the error against the
+reference, the control-volume cross-check, mean lift, Strouhal number (unsteady cases), cells, steps and wall
+time; a generalised Richardson extrapolation per Re over its three finest resolutions; and plots c_D against
+Re with the references. --check exits 1 when a case at the check resolution misses max_error, an extrapolated
+value misses max_richardson_error, or a case is missing."""
+import argparse
+import csv
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
+from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
+from richardson import richardson  # noqa: E402
+
+
+def end_block(end):
+    keys = ", ".join(f"{k}: {v}" for k, v in end.items())
+    return f"end: {{{keys}}}\n"
+
+
+def scene_text(study, re, case, resolution):
+    d = study["domains"][case["domain"]]
+    return ("body:\n  sphere: {diameter: 1}\n"
+            f"flow: {{reynolds: {re}}}\n"
+            + domain_block(d["upstream"], d["downstream"], d["lateral"], study["stretch_ratio"])
+            + f"resolution: {resolution}\n"
+            f"time: {{cfl: {study['cfl']}}}\n"
+            + end_block(study["ends"][case["end"]]))
+
+
+def row_of(re_text, case, resolution, s):
+    results = s["results"]
+    cd = results["c_d"]["value"]
+    row = {
+        "re": float(re_text), "domain": case["domain"], "resolution": resolution, "cells": s["grid"]["cells"],
+        "status": s["status"], "steps": s["run"]["steps"], "simulated_time": s["run"]["simulated_time"],
+        "ranks": s["run"]["ranks"], "wall_seconds": s["run"]["wall_seconds"],
+        "c_d": cd, "c_d_uncertainty": results["c_d"]["uncertainty"],
+        "c_d_control_volume": results["control_volume_last_step"]["c_d"],
+        "mean_lift": (results["c_l_y"]["value"] ** 2 + results["c_l_z"]["value"] ** 2) ** 0.5,
+        "strouhal": results.get("strouhal", {}).get("value") if isinstance(results.get("strouhal"), dict) else None,
+        "reference": case["reference"], "error": cd / case["reference"] - 1.0,
+    }
+    return row
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--binary", default=DEFAULT_BINARY)
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere"))
+    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
+    parser.add_argument("--reynolds", help="comma-separated subset of the study's Reynolds numbers to run (default: all)")
+    parser.add_argument("--resolutions", help="comma-separated subset of the resolutions to run (default: all)")
+    parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
+    args = parser.parse_args()
+    with open(os.path.join(HERE, "study.json")) as f:
+        study = json.load(f)
+    os.makedirs(args.output, exist_ok=True)
+    rows, expected = [], 0
+    for re_text, case in study["cases"].items():
+        for resolution in case["resolutions"]:
+            expected += 1
+            name = f"re{re_text}_{case['domain']}_h{resolution}"
+            selected = (args.reynolds is None or re_text in args.reynolds.split(",")) and (
+                args.resolutions is None or str(resolution) in args.resolutions.split(","))
+            s = run_case(args.output, name, scene_text(study, float(re_text), case, resolution), args.binary, args.ranks,
+                         run=selected and not args.only_report)
+            if s is not None:
+                rows.append(row_of(re_text, case, resolution, s))
+    with open(os.path.join(args.output, "drag_curve.csv"), "w", newline="") as f:
+        if rows:
+            writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+            writer.writeheader()
+            writer.writerows(rows)
+    print(f"{'Re':>5} {'domain':>7} {'d/h':>4} {'cells':>8} {'steps':>6} {'wall s':>7} {'c_D':>9} {'+-':>8} {'c_D CV':>8} "
+          f"{'|C_L|':>7} {'St':>6} {'ref':>7} {'error':>8}")
+    for r in rows:
+        st = f"{r['strouhal']:6.3f}" if r["strouhal"] is not None else f"{'-':>6}"
+        unc = f"{r['c_d_uncertainty']:8.1e}" if r["c_d_uncertainty"] is not None else f"{'inf':>8}"
+        print(f"{r['re']:5g} {r['domain']:>7} {r['resolution']:4d} {r['cells']:8d} {r['steps']:6d} {r['wall_seconds']:7.0f} "
+              f"{r['c_d']:9.4f} {unc} {r['c_d_control_volume']:8.4f} {r['mean_lift']:7.4f} {st} {r['reference']:7.4f} "
+              f"{100 * r['error']:+7.2f}%")
+    extrapolations = []
+    for re_text, case in study["cases"].items():
+        points = sorted([(1.0 / r["resolution"], r["c_d"]) for r in rows if r["re"] == float(re_text)])
+        if len(points) >= 3:
+            result = richardson(points[:3])
+            if result:
+                result.update({"re": float(re_text), "error": result["extrapolated"] / case["reference"] - 1.0})
+                extrapolations.append(result)
+                print(f"Richardson Re {re_text}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
+                      f"observed order {result['order']:.2f}")
+            else:
+                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}")
+    with open(os.path.join(args.output, "drag_curve_richardson.json"), "w") as f:
+        json.dump(extrapolations, f, indent=2)
+    plot(study, rows, extrapolations, os.path.join(args.output, "drag_curve.png"))
+    if args.check:
+        c = study["check"]
+        failures = []
+        for r in rows:
+            if r["resolution"] == c["resolution"] and abs(r["error"]) > c["max_error"]:
+                failures.append(f"Re {r['re']:g} D/h {r['resolution']}: error {100 * r['error']:+.2f}% > {100 * c['max_error']:.0f}%")
+        for e in extrapolations:
+            if abs(e["error"]) > c["max_richardson_error"]:
+                failures.append(f"Re {e['re']:g} Richardson: error {100 * e['error']:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
+        return check_status(failures, len(rows), expected)
+    return 0
+
+
+def plot(study, rows, extrapolations, path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib missing: no plot (apt-get install python3-matplotlib)")
+        return
+    figure, axis = plt.subplots(figsize=(6.5, 4.5))
+    res = [float(r) for r in study["cases"]]
+    axis.loglog(res, [c["reference"] for c in study["cases"].values()], "k*", markersize=9, label="reference (study.json)")
+    for resolution, marker in zip((8, 12, 16, 24), "os^v"):
+        chosen = [r for r in rows if r["resolution"] == resolution]
+        if chosen:
+            axis.loglog([r["re"] for r in chosen], [r["c_d"] for r in chosen], marker, fillstyle="none", label=f"D/h = {resolution}")
+    if extrapolations:
+        axis.loglog([e["re"] for e in extrapolations], [e["extrapolated"] for e in extrapolations], "rx", label="Richardson")
+    axis.set_xlabel("Re")
+    axis.set_ylabel("c_D")
+    axis.set_title("Resolved sphere drag curve")
+    axis.grid(True, which="both", alpha=0.3)
+    axis.legend(fontsize=8)
+    figure.tight_layout()
+    figure.savefig(path, dpi=120)
+    print("plot:", path)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
