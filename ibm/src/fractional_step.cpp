@@ -1,5 +1,7 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 
+#include <stdexcept>
+
 #include "clumpflow/ibm/momentum_operators.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
@@ -22,6 +24,9 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
                                const FlowBoundaries& boundaries)
     : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout, kPoissonTolerance) {
   boundaries_.validate();
+  for (int d = 0; d < 3; ++d) {
+    if (boundaries_.periodic(d) != layout_.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
+  }
   helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
   CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, "ibm_velocity_"));

@@ -119,7 +119,8 @@ Json scene_echo(const IbmScene& scene) {
               {"angle_degrees", scene.angle_degrees},
               {"resolution_dv_over_h", scene.resolution},
               {"domain", {{"upstream", scene.domain.upstream}, {"downstream", scene.domain.downstream}, {"lateral", scene.domain.lateral},
-                          {"margin", scene.domain.margin}, {"stretch_ratio", scene.domain.stretch_ratio}}},
+                          {"margin", scene.domain.margin}, {"stretch_ratio", scene.domain.stretch_ratio},
+                          {"lateral_boundary", scene.domain.periodic_lateral ? "periodic" : "free_slip"}}},
               {"cfl", scene.cfl},
               {"end", {{"mode", scene.end.mode == EndMode::steady ? "steady" : "unsteady"}, {"max_time", scene.end.max_time},
                        {"tolerance", scene.end.tolerance}, {"check_interval", scene.end.check_interval},
@@ -149,10 +150,11 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   if (!grid.body_in_uniform_cells) {
     throw_input_error(scene.source.string(), "domain.margin", fmt::format("{}", scene.domain.margin), "a uniform box that covers the body");
   }
-  const StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes);
+  const bool periodic = scene.domain.periodic_lateral;
+  const StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes, {false, periodic, periodic});
   const double nu = 1.0 / scene.reynolds, speed = 1.0;
   const double dt = scene.cfl * grid.spacing / speed;  // CFL on the free stream; viscous term implicit (Crank-Nicolson)
-  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed));
+  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic));
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
   solver.set_body(&forcing);
   const Eigen::Vector3d cv_offset = Eigen::Vector3d::Constant(grid.margin - 2.0 * grid.spacing);  // 2 h clear of kernels and box edge

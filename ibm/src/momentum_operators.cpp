@@ -16,13 +16,9 @@ DMStagStencil face_stencil(int d, const Index3& index) {
   return s;
 }
 
-double centre_distance(const StretchedAxis& axis, PetscInt upper) {
-  return axis.centre(static_cast<std::size_t>(upper)) - axis.centre(static_cast<std::size_t>(upper - 1));
-}
-
 /// Linear interpolation weight of the value at centre `upper` for position x between centres upper-1 and upper.
-double upper_weight(const StretchedAxis& axis, PetscInt upper, double x) {
-  return (x - axis.centre(static_cast<std::size_t>(upper - 1))) / centre_distance(axis, upper);
+double upper_weight(const StaggeredLayout& layout, int a, PetscInt upper, double x) {
+  return (x - layout.centre(a, upper - 1)) / layout.centre_spacing(a, upper);
 }
 
 }  // namespace
@@ -37,22 +33,22 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBo
       std::vector<PetscScalar> values{1.0};
       if (!is_boundary_face(layout, d, f)) {
         for (int a = 0; a < 3; ++a) {
-          const auto& axis = layout.axis(a);
           const PetscInt m = f[static_cast<std::size_t>(a)];
+          const bool periodic = layout.periodic(a);  // neighbours across the ends are the periodic images
           double width = 0.0, low = 0.0, high = 0.0;  // control-volume width and neighbour distances
           if (a == d) {
-            width = centre_distance(axis, m);
-            low = axis.width(static_cast<std::size_t>(m - 1));
-            high = axis.width(static_cast<std::size_t>(m));
+            width = layout.centre_spacing(a, m);
+            low = layout.cell_width(a, m - 1);
+            high = layout.cell_width(a, m);
           } else {
             // free-slip wall: a mirror ghost one cell width away with the same value (zero flux, but it sets the
             // width), so the three-point second difference 2[(u+ - u)/d+ - (u - u-)/d-]/(d+ + d-) stays consistent
-            const double cell = axis.width(static_cast<std::size_t>(m));
-            low = m > 0 ? centre_distance(axis, m) : cell;
-            high = m + 1 < layout.cells(a) ? centre_distance(axis, m + 1) : cell;
+            const double cell = layout.cell_width(a, m);
+            low = m > 0 || periodic ? layout.centre_spacing(a, m) : cell;
+            high = m + 1 < layout.cells(a) || periodic ? layout.centre_spacing(a, m + 1) : cell;
             width = 0.5 * (low + high);
           }
-          const std::array<bool, 2> wall = {a != d && m == 0, a != d && m + 1 == layout.cells(a)};
+          const std::array<bool, 2> wall = {a != d && !periodic && m == 0, a != d && !periodic && m + 1 == layout.cells(a)};
           for (const auto& [distance, step] : {std::pair{low, PetscInt{-1}}, std::pair{high, PetscInt{1}}}) {
             const int side = step < 0 ? 0 : 1;
             if (wall[static_cast<std::size_t>(side)]) {
@@ -83,7 +79,6 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
   const auto n = n_array.get();
   auto value = [&](int d, const Index3& f) { return u[f[2]][f[1]][f[0]][layout.face_slot(d)]; };
   for (int d = 0; d < 3; ++d) {
-    const auto& axis_d = layout.axis(d);
     for_each_owned_face(layout, d, [&](const Index3& f) {
       double total = 0.0;
       if (!is_boundary_face(layout, d, f)) {
@@ -91,28 +86,27 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
         // d(u_d u_d)/dx_d between the centres of cells fd-1 and fd (midpoints of neighbouring faces)
         const double centre_high = 0.5 * (value(d, f) + value(d, shifted(f, d, 1)));
         const double centre_low = 0.5 * (value(d, shifted(f, d, -1)) + value(d, f));
-        total += (centre_high * centre_high - centre_low * centre_low) / centre_distance(axis_d, fd);
-        const double x_d = axis_d.faces[static_cast<std::size_t>(fd)];
+        total += (centre_high * centre_high - centre_low * centre_low) / layout.centre_spacing(d, fd);
+        const double x_d = layout.face_position(d, fd);
         for (int a = 0; a < 3; ++a) {
           if (a == d) continue;
-          const auto& axis_a = layout.axis(a);
           const PetscInt m = f[static_cast<std::size_t>(a)];
           // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
           auto flux = [&](PetscInt side) {
             const Index3 at_side = shifted(f, a, side - m);  // a-index = side, same d-index
-            const double w = upper_weight(axis_d, fd, x_d);
+            const double w = upper_weight(layout, d, fd, x_d);
             const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
             double carried = 0.0;
-            if (side == 0 || side == layout.cells(a)) {
+            if (!layout.periodic(a) && (side == 0 || side == layout.cells(a))) {
               // on the boundary: zero-gradient tangential velocity (walls, outflow) or zero (inflow)
               carried = boundaries.tangential_mirrored(a, side == 0 ? 0 : 1) ? value(d, f) : 0.0;
             } else {
-              const double wa = upper_weight(axis_a, side, axis_a.faces[static_cast<std::size_t>(side)]);
+              const double wa = upper_weight(layout, a, side, layout.face_position(a, side));
               carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
             }
             return transport * carried;
           };
-          total += (flux(m + 1) - flux(m)) / axis_a.width(static_cast<std::size_t>(m));
+          total += (flux(m + 1) - flux(m)) / layout.cell_width(a, m);
         }
       }
       n[f[2]][f[1]][f[0]][layout.face_slot(d)] = total;

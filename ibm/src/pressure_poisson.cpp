@@ -51,20 +51,19 @@ void PressurePoisson::assemble() {
         PetscInt count = 1;
         double diagonal = 0.0;
         for (int d = 0; d < 3; ++d) {
-          const auto& axis = layout_.axis(d);
-          const auto c = static_cast<std::size_t>(cell[static_cast<std::size_t>(d)]);
+          const PetscInt c = cell[static_cast<std::size_t>(d)];
           const double area = layout_.face_area(d, cell);
           for (int side = 0; side < 2; ++side) {
-            const bool at_boundary = side == 0 ? c == 0 : c + 1 == axis.cell_count();
+            // a periodic axis has no boundary: the neighbour across an end is the periodic image (DMStag wraps the index)
+            const bool at_boundary = !layout_.periodic(d) && (side == 0 ? c == 0 : c + 1 == layout_.cells(d));
             if (at_boundary) {
               // Neumann: no flux; Dirichlet p = 0 on the face, half a cell away
               if (boundaries_.face[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] == PressureBoundary::dirichlet_zero) {
-                diagonal += area / (0.5 * axis.width(c));
+                diagonal += area / (0.5 * layout_.cell_width(d, c));
               }
               continue;
             }
-            const std::size_t neighbour = side == 0 ? c - 1 : c + 1;
-            const double coefficient = area / std::abs(axis.centre(neighbour) - axis.centre(c));  // A_f / delta_f
+            const double coefficient = area / layout_.centre_spacing(d, side == 0 ? c : c + 1);  // A_f / delta_f
             DMStagStencil column = row;
             (d == 0 ? column.i : d == 1 ? column.j : column.k) += side == 0 ? -1 : 1;
             columns[count] = column;

@@ -128,6 +128,29 @@ TEST(IbmCli, AMeshSphereDragsLikeTheAnalyticSphere) {
   EXPECT_NEAR(mesh_summary["body"]["projected_area_dv2"].get<double>(), M_PI / 4, 0.02 * M_PI / 4);
 }
 
+TEST(IbmCli, PeriodicSidesGiveTheDragOfTheMirroredFreeSlipBox) {
+  // free-slip walls at y, z = +-L are mirrors: for a body symmetric about y = 0 and z = 0 they give the flow of the
+  // periodic array of period 2 L, which is what periodic sides on [-L, L] compute, and on a grid symmetric about the
+  // body the two discrete problems coincide. They differ only through the flow's part that is not mirror-symmetric,
+  // set by the marker lattice (lift/drag ~ 5e-4 here), whose effect on the drag is of second order (~ 3e-7), and
+  // through the solver tolerances (pressure rtol 1e-6 moves c_D by ~ 1e-6, docs/ibm.md): 1e-5 is asserted
+  // (measured: 4e-9)
+  const auto dir = make_temp_directory("ibm_periodic");
+  std::string periodic_scene = kSmallScene;
+  periodic_scene.replace(periodic_scene.find("lateral: 2.5}"), 13, "lateral: 2.5, lateral_boundary: periodic}");
+  const auto walls = write_file(dir, "walls.yaml", kSmallScene);
+  const auto periodic = write_file(dir, "periodic.yaml", periodic_scene);
+  ASSERT_EQ(run_clumpflow("ibm " + walls + " -o " + dir + "/walls --quiet").exit_status, 0);
+  const auto result = run_clumpflow("ibm " + periodic + " -o " + dir + "/periodic --quiet");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  const auto c_walls = nlohmann::json::parse(read_text(dir + "/walls/summary.json"))["results"]["last_step"]["c_d"].get<double>();
+  const auto summary = nlohmann::json::parse(read_text(dir + "/periodic/summary.json"));
+  EXPECT_EQ(summary["scene"]["domain"]["lateral_boundary"], "periodic");
+  const auto c_periodic = summary["results"]["last_step"]["c_d"].get<double>();
+  std::printf("c_D free-slip box %.6f, periodic %.6f (relative %.2e)\n", c_walls, c_periodic, c_periodic / c_walls - 1.0);
+  EXPECT_NEAR(c_periodic / c_walls, 1.0, 1e-5);
+}
+
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
   const auto dir = make_temp_directory("ibm_unstable");

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The resolved run gives the same forces on 1 and 2 MPI ranks (issue 3): a clump at 30 degrees, Re = 20, a
-coarse grid, 18 steps, once with the body across the two ranks' halves and once inside one rank's half (the
-other rank then holds no markers but must still take part in every collective), with tight solver tolerances
+coarse grid, 18 steps, once with the body across the two ranks' halves, once inside one rank's half (the
+other rank then holds no markers but must still take part in every collective), and once with periodic lateral
+sides (whose wrapped stencils cross the ranks when the split is lateral), with tight solver tolerances
 (pressure 1e-10, viscous 1e-12). The decomposition changes only the order of floating-point sums and GAMG's
 aggregates, so the coefficients may differ by the solver tolerance propagated over the steps: 1e-9 relative is
 asserted (measured: 1e-13). Usage: ibm_ranks_agree.py CLUMPFLOW MPIEXEC WORKDIR"""
@@ -17,7 +18,8 @@ os.makedirs(work)
 with open(os.path.join(work, "clump.txt"), "w") as f:
     f.write("0 0 0 0.5\n0.6 0.2 0 0.4\n")
 domains = {"across": "{upstream: 2.5, downstream: 4, lateral: 2.5}",
-           "one_side": "{upstream: 2.5, downstream: 12, lateral: 2.5, stretch_ratio: 1.02}"}
+           "one_side": "{upstream: 2.5, downstream: 12, lateral: 2.5, stretch_ratio: 1.02}",
+           "periodic": "{upstream: 2.5, downstream: 4, lateral: 2.5, lateral_boundary: periodic}"}
 options = ["-ibm_pressure_ksp_rtol", "1e-10", "-ibm_velocity_ksp_rtol", "1e-12"]
 failed = False
 for label, domain in domains.items():

@@ -34,8 +34,9 @@ void for_each_owned_cell(const StaggeredLayout& layout, Body&& body) {
   return index;
 }
 
-/// True for the faces normal to d that lie on the domain boundary.
+/// True for the faces normal to d that lie on the domain boundary (none on a periodic axis).
 [[nodiscard]] inline bool is_boundary_face(const StaggeredLayout& layout, int d, const Index3& index) {
+  if (layout.periodic(d)) return false;
   const PetscInt along = index[static_cast<std::size_t>(d)];
   return along == 0 || along == layout.cells(d);
 }

@@ -26,6 +26,7 @@ struct IbmDomainSpec {
   double lateral = 5.0;        ///< half width in y and z, d_V
   double margin = 0.25;        ///< uniform cells this far beyond the body's extent, d_V
   double stretch_ratio = 1.1;  ///< largest ratio of neighbouring cells outside the uniform box
+  bool periodic_lateral = false;  ///< y and z sides periodic instead of free-slip walls
 };
 
 enum class EndMode { steady, unsteady };

@@ -4,6 +4,9 @@
 /// (pressure), sharing one parallel decomposition so face and cell data of a rank line up.
 /// Cell (i, j, k) has its low faces at the same indices: u at DMSTAG_LEFT, v at DMSTAG_DOWN,
 /// w at DMSTAG_BACK; the rank that owns the last cells of an axis also owns the closing faces.
+/// A periodic axis has no closing face: face 0 lies between cell n-1 and cell 0, ghost indices wrap
+/// (PETSc DM_BOUNDARY_PERIODIC), and positions beyond the ends are the periodic images (centre(-1) lies
+/// one period below centre(n-1)).
 #include <petscdmstag.h>
 
 #include <array>
@@ -20,7 +23,7 @@ struct OwnedRange {
 
 class StaggeredLayout {
  public:
-  StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes);
+  StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 3>& axes, const std::array<bool, 3>& periodic = {false, false, false});
   ~StaggeredLayout();
   StaggeredLayout(const StaggeredLayout&) = delete;
   StaggeredLayout& operator=(const StaggeredLayout&) = delete;
@@ -38,7 +41,15 @@ class StaggeredLayout {
   /// Slot of the cell value in cell_dm arrays.
   [[nodiscard]] PetscInt cell_slot() const { return cell_slot_; }
 
-  [[nodiscard]] double cell_width(int d, PetscInt index) const { return axis(d).width(static_cast<std::size_t>(index)); }
+  [[nodiscard]] bool periodic(int d) const { return periodic_[static_cast<std::size_t>(d)]; }
+  /// Width of cell `index` along d; on a periodic axis indices outside [0, n) wrap.
+  [[nodiscard]] double cell_width(int d, PetscInt index) const { return axis(d).width(static_cast<std::size_t>(wrapped(d, index))); }
+  /// Centre of cell `index` along d and position of its low face; on a periodic axis, indices outside
+  /// [0, n) give the periodic images.
+  [[nodiscard]] double centre(int d, PetscInt index) const;
+  [[nodiscard]] double face_position(int d, PetscInt index) const;
+  /// Distance between the centres of cells upper - 1 and upper along d.
+  [[nodiscard]] double centre_spacing(int d, PetscInt upper) const { return centre(d, upper) - centre(d, upper - 1); }
   [[nodiscard]] double cell_volume(PetscInt i, PetscInt j, PetscInt k) const {
     return cell_width(0, i) * cell_width(1, j) * cell_width(2, k);
   }
@@ -48,7 +59,10 @@ class StaggeredLayout {
   [[nodiscard]] double face_area(int d, const std::array<PetscInt, 3>& cell) const;
 
  private:
+  [[nodiscard]] PetscInt wrapped(int d, PetscInt index) const;
+
   std::array<StretchedAxis, 3> axes_;
+  std::array<bool, 3> periodic_;
   DM face_dm_ = nullptr;
   DM face_matrix_dm_ = nullptr;
   DM cell_dm_ = nullptr;
