@@ -4,8 +4,10 @@ domain chosen for that Re (finished cases are skipped, so a killed study resumes
 studies/sphere_error_vs_time are not rerun), then tabulates c_D with its uncertainty, the error against the
 reference, the control-volume cross-check, mean lift, Strouhal number (unsteady cases), cells, steps and wall
 time; a generalised Richardson extrapolation per Re over its three finest resolutions; and plots c_D against
-Re with the references. --check exits 1 when a case at the check resolution misses max_error, an extrapolated
-value misses max_richardson_error, or a case is missing."""
+Re with the references. Cases of PetIBM's domain are also run once in a domain twice as large (study.json
+domain_check), and the Richardson value is corrected by that ratio. --check exits 1 when a case at the check
+resolution misses max_error, an extrapolated (and domain-corrected) value misses max_richardson_error, or a case
+is missing."""
 import argparse
 import csv
 import json
@@ -49,6 +51,14 @@ def row_of(re_text, case, resolution, s):
     return row
 
 
+def domain_effect(study, rows, domain_rows, re):
+    """c_D in the check domain over c_D in the case's domain at the check resolution, or None if either is missing."""
+    resolution = study["domain_check"]["resolution"]
+    base = [r["c_d"] for r in rows if r["re"] == re and r["resolution"] == resolution]
+    large = [r["c_d"] for r in domain_rows if r["re"] == re]
+    return large[0] / base[0] if base and large else None
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--binary", default=DEFAULT_BINARY)
@@ -62,7 +72,7 @@ def main():
     with open(os.path.join(HERE, "study.json")) as f:
         study = json.load(f)
     os.makedirs(args.output, exist_ok=True)
-    rows, expected = [], 0
+    rows, domain_rows, expected = [], [], 0
     for re_text, case in study["cases"].items():
         for resolution in case["resolutions"]:
             expected += 1
@@ -73,14 +83,25 @@ def main():
                          run=selected and not args.only_report)
             if s is not None:
                 rows.append(row_of(re_text, case, resolution, s))
+        check = study["domain_check"]
+        if case["domain"] == check["for_domain"]:
+            expected += 1
+            large = dict(case, domain=check["domain"])
+            selected = (args.reynolds is None or re_text in args.reynolds.split(",")) and (
+                args.resolutions is None or str(check["resolution"]) in args.resolutions.split(","))
+            s = run_case(args.output, f"re{re_text}_{check['domain']}_h{check['resolution']}",
+                         scene_text(study, float(re_text), large, check["resolution"]), args.binary, args.ranks,
+                         run=selected and not args.only_report)
+            if s is not None:
+                domain_rows.append(row_of(re_text, large, check["resolution"], s))
     with open(os.path.join(args.output, "drag_curve.csv"), "w", newline="") as f:
         if rows:
             writer = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             writer.writeheader()
-            writer.writerows(rows)
+            writer.writerows(rows + domain_rows)
     print(f"{'Re':>5} {'domain':>7} {'d/h':>4} {'cells':>8} {'steps':>6} {'wall s':>7} {'c_D':>9} {'+-':>8} {'c_D CV':>8} "
           f"{'|C_L|':>7} {'St':>6} {'ref':>7} {'error':>8}")
-    for r in rows:
+    for r in rows + domain_rows:
         st = f"{r['strouhal']:6.3f}" if r["strouhal"] is not None else f"{'-':>6}"
         unc = f"{r['c_d_uncertainty']:8.1e}" if r["c_d_uncertainty"] is not None else f"{'inf':>8}"
         print(f"{r['re']:5g} {r['domain']:>7} {r['resolution']:4d} {r['cells']:8d} {r['steps']:6d} {r['wall_seconds']:7.0f} "
@@ -93,6 +114,14 @@ def main():
             result = richardson(points[:3])
             if result:
                 result.update({"re": float(re_text), "error": result["extrapolated"] / case["reference"] - 1.0})
+                domain_factor = domain_effect(study, rows, domain_rows, float(re_text))
+                if domain_factor is not None:
+                    result["domain_factor"] = domain_factor
+                    result["corrected"] = result["extrapolated"] * domain_factor
+                    result["corrected_error"] = result["corrected"] / case["reference"] - 1.0
+                    print(f"  domain: c_D({study['domain_check']['domain']}) / c_D({case['domain']}) at D/h "
+                          f"{study['domain_check']['resolution']} = {domain_factor:.4f}; grid- and domain-corrected "
+                          f"{result['corrected']:.4f} ({100 * result['corrected_error']:+.2f}%)")
                 extrapolations.append(result)
                 print(f"Richardson Re {re_text}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
                       f"observed order {result['order']:.2f}")
@@ -108,8 +137,9 @@ def main():
             if r["resolution"] == c["resolution"] and abs(r["error"]) > c["max_error"]:
                 failures.append(f"Re {r['re']:g} D/h {r['resolution']}: error {100 * r['error']:+.2f}% > {100 * c['max_error']:.0f}%")
         for e in extrapolations:
-            if abs(e["error"]) > c["max_richardson_error"]:
-                failures.append(f"Re {e['re']:g} Richardson: error {100 * e['error']:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
+            error = e.get("corrected_error", e["error"])
+            if abs(error) > c["max_richardson_error"]:
+                failures.append(f"Re {e['re']:g} Richardson: error {100 * error:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
         return check_status(failures, len(rows), expected)
     return 0
 
