@@ -17,6 +17,7 @@ add_library(clumpflow_ibm
   src/placed_body.cpp
   src/body_grid.cpp
   src/run_guards.cpp
+  src/run_checkpoint.cpp
   src/force_history.cpp
   src/ibm_run.cpp
   src/field_output.cpp

@@ -1,4 +1,4 @@
-// `clumpflow ibm SCENE.yaml [-o DIR] [--quiet] [PETSc options]`: the resolved drag of a fixed body.
+// `clumpflow ibm SCENE.yaml [-o DIR] [--quiet] [--resume] [PETSc options]`: the resolved drag of a fixed body.
 #include <fmt/format.h>
 
 #include <memory>
@@ -16,6 +16,7 @@ struct IbmCommandOptions {
   std::string scene;
   std::string output;
   bool quiet = false;
+  bool resume = false;
 };
 
 std::filesystem::path default_output(const std::filesystem::path& scene) {
@@ -32,6 +33,7 @@ int run_ibm_command(const IbmCommandOptions& options, const std::vector<std::str
   run.command_line = "clumpflow ibm " + options.scene;
   for (const auto& word : extras) run.command_line += " " + word;
   run.progress = !options.quiet;
+  run.resume = options.resume;
   const auto status = ibm::run_ibm_scene(scene, run);
   return status == ibm::RunStatus::diverged ? 1 : 0;
 }
@@ -44,6 +46,7 @@ Command register_ibm(CLI::App& app) {
   command->add_option("scene", options->scene, "Scene file (YAML; docs/ibm_scene.md)")->required()->check(CLI::ExistingFile);
   command->add_option("-o,--output", options->output, "Output folder (default: <scene>_ibm next to the scene)");
   command->add_flag("--quiet", options->quiet, "No progress lines on stderr");
+  command->add_flag("--resume", options->resume, "Continue from the output folder's checkpoint.h5 (same scene up to end.max_time, same ranks)");
   command->allow_extras();
   return {command, [options, command] { return run_ibm_command(*options, command->remaining()); }};
 }

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 
+#include <stdexcept>
+#include <utility>
+
 #include "clumpflow/ibm/petsc_check.hpp"
 
 namespace clumpflow::ibm {
@@ -10,6 +13,11 @@ DirectForcing::DirectForcing(const StaggeredLayout& layout, const std::vector<ge
                              const Eigen::Vector3d& torque_origin)
     : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin),
       carried_(transfer_.local_markers().size(), Eigen::Vector3d::Zero()) {}
+
+void DirectForcing::restore_carried(std::vector<Eigen::Vector3d> carried) {
+  if (carried.size() != carried_.size()) throw std::invalid_argument("restore_carried: one force per local marker expected");
+  carried_ = std::move(carried);
+}
 
 void DirectForcing::add_carried_force(Vec rhs, double dt) const {
   // collective even where this rank holds no markers (spread scatters ghost contributions to their owners)

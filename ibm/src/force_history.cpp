@@ -6,11 +6,30 @@
 
 namespace clumpflow::ibm {
 
-ForceHistory::ForceHistory(const std::filesystem::path& path, bool writer) {
+namespace {
+constexpr const char* kHeader =
+    "step,time,c_d,c_l_y,c_l_z,c_t_x,c_t_y,c_t_z,c_d_cv,c_l_y_cv,c_l_z_cv,max_marker_slip,poisson_iterations,velocity_iterations,step_seconds";
+
+/// The rows of an existing history up to `last_step` (those a resumed run keeps).
+std::string kept_rows(const std::filesystem::path& path, long last_step) {
+  std::ifstream in(path);
+  std::string kept, line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (std::stol(line.substr(0, line.find(','))) > last_step) break;
+    kept += line + "\n";
+  }
+  return kept;
+}
+}  // namespace
+
+ForceHistory::ForceHistory(const std::filesystem::path& path, bool writer, long keep_through_step) {
   if (!writer) return;
+  const std::string kept = keep_through_step >= 0 ? kept_rows(path, keep_through_step) : std::string();
   out_.open(path);
   if (!out_) throw std::runtime_error("cannot write " + path.string());
-  out_ << "step,time,c_d,c_l_y,c_l_z,c_t_x,c_t_y,c_t_z,c_d_cv,c_l_y_cv,c_l_z_cv,max_marker_slip,poisson_iterations,velocity_iterations,step_seconds\n";
+  out_ << kHeader << "\n" << kept;
   out_.flush();
 }
 

@@ -9,6 +9,7 @@
 #include <ctime>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "clumpflow/core/atomic_file.hpp"
@@ -21,6 +22,7 @@
 #include "clumpflow/ibm/force_history.hpp"
 #include "clumpflow/ibm/fractional_step.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/ibm/run_checkpoint.hpp"
 #include "clumpflow/ibm/run_guards.hpp"
 #include "clumpflow/ibm/shedding_frequency.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
@@ -91,6 +93,19 @@ class CoefficientMonitors {
   [[nodiscard]] CoefficientEstimate estimate(std::size_t c) const {
     return end_.mode == EndMode::steady ? steady_[c].estimate() : unsteady_[c].estimate();
   }
+  /// The samples so far into `counters` (for a checkpoint), and back (on resume: adding them again restores the monitors).
+  void save(RunCounters& counters) const {
+    const bool steady = end_.mode == EndMode::steady;
+    counters.sample_times = steady ? steady_[0].times() : unsteady_[0].times();
+    for (std::size_t c = 0; c < 6; ++c) counters.sample_values[c] = steady ? steady_[c].values() : unsteady_[c].values();
+  }
+  void replay(const RunCounters& counters) {
+    for (std::size_t i = 0; i < counters.sample_times.size(); ++i)
+      for (std::size_t c = 0; c < 6; ++c) {
+        if (end_.mode == EndMode::steady) steady_[c].add(counters.sample_times[i], counters.sample_values[c][i]);
+        else unsteady_[c].add(counters.sample_times[i], counters.sample_values[c][i]);
+      }
+  }
   /// Unsteady runs: the Strouhal number of the lift over the averaging window of c_D (null otherwise).
   [[nodiscard]] Json strouhal() const {
     if (end_.mode != EndMode::unsteady) return nullptr;
@@ -126,7 +141,51 @@ Json scene_echo(const IbmScene& scene) {
                        {"tolerance", scene.end.tolerance}, {"check_interval", scene.end.check_interval},
                        {"minimum_window", scene.end.minimum_window}}},
               {"forcing", {{"iterations", scene.forcing_iterations}, {"retraction_over_h", scene.marker_retraction}}},
-              {"output", {{"fields", scene.write_fields}, {"force_interval", scene.force_interval}}}};
+              {"output", {{"fields", scene.write_fields}, {"force_interval", scene.force_interval}, {"checkpoint_interval", scene.checkpoint_interval}}}};
+}
+
+/// The scene echo without the keys a resume may change (end.max_time, output.checkpoint_interval) and the
+/// scene file's path (the file may be moved or renamed).
+std::string resumable_scene(Json echo) {
+  echo.erase("file");
+  echo["end"].erase("max_time");
+  echo["output"].erase("checkpoint_interval");
+  return echo.dump();
+}
+
+/// Dotted path of the first value that differs between two JSON objects ("" if equal).
+std::string first_difference(const Json& a, const Json& b, const std::string& prefix = "") {
+  if (a == b) return "";
+  if (!a.is_object() || !b.is_object()) return prefix;
+  for (const auto& [key, value] : a.items()) {
+    const std::string path = prefix.empty() ? key : prefix + "." + key;
+    if (!b.contains(key)) return path;
+    if (const auto inner = first_difference(value, b[key], path); !inner.empty()) return inner;
+  }
+  return prefix.empty() ? std::string("(a key the checkpoint lacks)") : prefix;
+}
+
+/// On --resume: the checkpoint's counters, after checking it belongs to this scene and rank count.
+RunCounters checked_resume(const IbmScene& scene, const std::filesystem::path& checkpoint, int ranks) {
+  if (!std::filesystem::exists(checkpoint)) {
+    throw_input_error("command line", "--resume", checkpoint.string(), "an output folder holding checkpoint.h5 of this scene (run without --resume first)");
+  }
+  RunCounters counters = read_run_counters(checkpoint);
+  const std::string here = resumable_scene(scene_echo(scene));
+  if (counters.scene != here) {
+    const Json now = Json::parse(here), before = Json::parse(counters.scene);
+    const auto key = first_difference(now, before);
+    std::string pointer = "/" + key;
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    const Json::json_pointer at(pointer);
+    const std::string was = before.contains(at) ? before[at].dump() : "absent";
+    throw_input_error(scene.source.string(), key, now.contains(at) ? now[at].dump() : "absent",
+                      "the checkpointed run's value " + was + " (only end.max_time and output.checkpoint_interval may change on --resume)");
+  }
+  if (counters.ranks != ranks) {
+    throw_input_error("command line", "mpiexec -n", std::to_string(ranks), fmt::format("{} ranks, as in the checkpointed run", counters.ranks));
+  }
+  return counters;
 }
 
 }  // namespace
@@ -138,6 +197,9 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
 
   // --- set-up: everything that can refuse input happens before any output exists ---
+  const auto checkpoint_path = options.output_directory / "checkpoint.h5";
+  std::optional<RunCounters> resumed;
+  if (options.resume) resumed = checked_resume(scene, checkpoint_path, ranks);
   const double h = 1.0 / scene.resolution;
   PlacedBody body;
   try {
@@ -162,7 +224,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   refuse_unused_petsc_options();
 
   std::filesystem::create_directories(options.output_directory);
-  ForceHistory history(options.output_directory / "forces.csv", root);
+  ForceHistory history(options.output_directory / "forces.csv", root, resumed ? resumed->steps : -1);
   const double viscous_number = dt * nu / (grid.spacing * grid.spacing);
   if (root) {
     std::fprintf(stderr,
@@ -175,8 +237,11 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                  grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, scene.cfl, viscous_number, ranks);
   }
 
-  // --- initial state: the free stream everywhere ---
-  {
+  // --- initial state: the free stream everywhere, or the checkpoint's ---
+  if (resumed) {
+    restore_run_state(checkpoint_path, solver, forcing, body.markers.size());
+    (void)control_volume.force(solver.velocity(), solver.pressure(), dt);  // primes its momentum of the last step
+  } else {
     const StagArrayWrite u(layout.face_dm(), solver.velocity());
     for_each_owned_face(layout, 0, [&](const Index3& f) { u.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] = speed; });
   }
@@ -192,6 +257,24 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   Eigen::Vector3d last_control_volume = Eigen::Vector3d::Zero();
   auto last_progress = std::chrono::steady_clock::now();
   const long max_steps = static_cast<long>(std::ceil(scene.end.max_time / dt - 1e-9));
+  double wall_before = 0.0;  // wall time of the sessions before a resume
+  if (resumed) {
+    monitors.replay(*resumed);
+    steps = resumed->steps, pressure_iterations = resumed->pressure_iterations, velocity_iterations = resumed->velocity_iterations;
+    next_check = resumed->next_check, step_seconds = resumed->step_seconds, last = resumed->last, wall_before = resumed->wall_seconds;
+    last_control_volume = Eigen::Vector3d(resumed->last_control_volume[0], resumed->last_control_volume[1], resumed->last_control_volume[2]);
+  }
+  double next_checkpoint = (std::floor(solver.time() / scene.checkpoint_interval + 1e-9) + 1.0) * scene.checkpoint_interval;
+  auto write_checkpoint = [&] {
+    RunCounters counters;
+    counters.time = solver.time(), counters.steps = steps, counters.pressure_iterations = pressure_iterations;
+    counters.velocity_iterations = velocity_iterations, counters.next_check = next_check, counters.step_seconds = step_seconds;
+    counters.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    counters.last = last, counters.last_control_volume = {last_control_volume.x(), last_control_volume.y(), last_control_volume.z()};
+    counters.scene = resumable_scene(scene_echo(scene)), counters.ranks = ranks;
+    monitors.save(counters);
+    write_run_checkpoint(checkpoint_path, solver, forcing, body.markers.size(), counters);
+  };
 
   try {
     while (steps < max_steps) {
@@ -236,6 +319,10 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
           break;
         }
       }
+      if (solver.time() >= next_checkpoint - 1e-9 * dt && steps < max_steps) {
+        next_checkpoint += scene.checkpoint_interval;
+        write_checkpoint();
+      }
       const auto now = std::chrono::steady_clock::now();
       if (options.progress && root && now - last_progress > std::chrono::seconds(5)) {
         last_progress = now;
@@ -248,6 +335,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     status = RunStatus::diverged;
     message = error.what();
   }
+  if (status != RunStatus::diverged) write_checkpoint();  // the end state: a later --resume with a larger max_time extends the run
   if (status == RunStatus::converged) message = fmt::format("c_D converged to relative {} at t = {:.3f}", scene.end.tolerance, solver.time());
   if (status == RunStatus::max_time_reached) message = fmt::format("max_time {} reached before convergence", scene.end.max_time);
   if (scene.write_fields && status != RunStatus::diverged) {
@@ -255,7 +343,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   }
 
   // --- summary ---
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double wall = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   const double per_step = median(step_seconds);
   const char* names[6] = {"c_d", "c_l_y", "c_l_z", "c_t_x", "c_t_y", "c_t_z"};
   Json results;
@@ -295,6 +383,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       {"time_step", {{"dt", dt}, {"cfl_free_stream", scene.cfl}, {"viscous_number", viscous_number}}},
       {"results", results},
       {"run", {{"ranks", ranks},
+               {"resumed_from_step", resumed ? Json(resumed->steps) : Json(nullptr)},
                {"steps", steps},
                {"simulated_time", solver.time()},
                {"wall_seconds", wall},

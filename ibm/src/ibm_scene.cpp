@@ -109,9 +109,10 @@ void read_forcing(const SceneNode& node, IbmScene& scene) {
 }
 
 void read_output(const SceneNode& node, IbmScene& scene) {
-  node.allow_only({"fields", "force_interval"});
+  node.allow_only({"fields", "force_interval", "checkpoint_interval"});
   scene.write_fields = node.bool_or("fields", scene.write_fields);
   if (const auto interval = node.optional("force_interval")) scene.force_interval = static_cast<int>(interval->as_integer_at_least(1));
+  scene.checkpoint_interval = node.positive_or("checkpoint_interval", scene.checkpoint_interval);
 }
 
 }  // namespace

@@ -24,7 +24,8 @@ MarkerTransfer::MarkerTransfer(const StaggeredLayout& layout, const std::vector<
     if (std::abs(layout_.axis(a).uniform_spacing - h_) > 1e-9 * h_) throw std::invalid_argument("the uniform box must have one spacing h on all axes");
   }
   const auto& owned = layout_.owned();
-  for (const auto& marker : all_markers) {
+  for (std::size_t index = 0; index < all_markers.size(); ++index) {
+    const auto& marker = all_markers[index];
     bool mine = true;
     for (int a = 0; a < 3; ++a) {
       const auto& axis = layout_.axis(a);
@@ -38,7 +39,10 @@ MarkerTransfer::MarkerTransfer(const StaggeredLayout& layout, const std::vector<
       const auto ua = static_cast<std::size_t>(a);
       if (cell < owned.begin[ua] || cell >= owned.begin[ua] + owned.count[ua]) mine = false;
     }
-    if (mine) markers_.push_back(marker);
+    if (mine) {
+      markers_.push_back(marker);
+      global_indices_.push_back(index);
+    }
   }
 }
 

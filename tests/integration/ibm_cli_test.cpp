@@ -6,6 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
+
+#include <csignal>
+#include <chrono>
 
 #include "cli_runner.hpp"
 
@@ -149,6 +153,59 @@ TEST(IbmCli, PeriodicSidesGiveTheDragOfTheMirroredFreeSlipBox) {
   const auto c_periodic = summary["results"]["last_step"]["c_d"].get<double>();
   std::printf("c_D free-slip box %.6f, periodic %.6f (relative %.2e)\n", c_walls, c_periodic, c_periodic / c_walls - 1.0);
   EXPECT_NEAR(c_periodic / c_walls, 1.0, 1e-5);
+}
+
+/// The force history without its last column (the step's wall time).
+std::string history_without_timing(const std::string& path) {
+  std::ifstream in(path);
+  std::string kept;
+  for (std::string line; std::getline(in, line);) kept += line.substr(0, line.rfind(',')) + "\n";
+  return kept;
+}
+
+TEST(IbmCli, RunKilledAfterACheckpointResumesBitForBit) {
+  const auto dir = make_temp_directory("ibm_resume");
+  std::string text = kSmallScene;
+  text.replace(text.find("max_time: 1.0"), 13, "max_time: 1.6");
+  const auto scene = write_file(dir, "scene.yaml", text + "output: {checkpoint_interval: 0.3}\n");
+  const auto reference = run_clumpflow("ibm " + scene + " -o " + dir + "/reference --quiet");
+  ASSERT_EQ(reference.exit_status, 0) << reference.err;
+
+  const std::string killed_dir = dir + "/killed";
+  const BackgroundRun run = start_clumpflow("ibm " + scene + " -o " + killed_dir + " --quiet", dir);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  while (!std::filesystem::exists(killed_dir + "/checkpoint.h5") && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(run.pid, SIGKILL);
+  ASSERT_EQ(wait_for(run), 128 + SIGKILL) << "the run ended before it could be killed";
+  EXPECT_FALSE(std::filesystem::exists(killed_dir + "/summary.json"));
+
+  const auto resumed = run_clumpflow("ibm " + scene + " -o " + killed_dir + " --quiet --resume");
+  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  // every coefficient of every step (CV balance and solver iterations included) equal to the last digit written
+  EXPECT_EQ(history_without_timing(killed_dir + "/forces.csv"), history_without_timing(dir + "/reference/forces.csv"));
+  const auto a = nlohmann::json::parse(read_text(dir + "/reference/summary.json"));
+  const auto b = nlohmann::json::parse(read_text(killed_dir + "/summary.json"));
+  EXPECT_EQ(a["results"]["c_d"], b["results"]["c_d"]);
+  EXPECT_EQ(a["run"]["steps"], b["run"]["steps"]);
+  EXPECT_GT(b["run"]["resumed_from_step"].get<int>(), 0);
+}
+
+TEST(IbmCli, AResumeOfAnotherSceneOrWithoutACheckpointIsRefused) {
+  const auto dir = make_temp_directory("ibm_resume_bad");
+  const auto scene = write_file(dir, "scene.yaml", kSmallScene);
+  const auto none = run_clumpflow("ibm " + scene + " -o " + dir + "/none --quiet --resume");
+  EXPECT_EQ(none.exit_status, 2);
+  EXPECT_NE(none.err.find("checkpoint.h5"), std::string::npos) << none.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/none"));
+  ASSERT_EQ(run_clumpflow("ibm " + scene + " -o " + dir + "/out --quiet").exit_status, 0);
+  std::string changed = kSmallScene;
+  changed.replace(changed.find("reynolds: 20"), 12, "reynolds: 30");
+  const auto other = write_file(dir, "other.yaml", changed);
+  const auto refused = run_clumpflow("ibm " + other + " -o " + dir + "/out --quiet --resume");
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.err.find("reynolds: got '30.0'"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("value 20.0"), std::string::npos) << refused.err;
 }
 
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {

@@ -33,6 +33,8 @@ class SteadyMonitor {
   /// Adds the sample of one check interval.
   void add(double time, double coefficient);
   [[nodiscard]] CoefficientEstimate estimate() const;
+  [[nodiscard]] const std::vector<double>& times() const { return times_; }
+  [[nodiscard]] const std::vector<double>& values() const { return values_; }
 
  private:
   double tolerance_;

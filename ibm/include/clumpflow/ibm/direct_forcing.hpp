@@ -37,6 +37,9 @@ class DirectForcing {
   ForcingResult apply(Vec velocity, double dt);
 
   [[nodiscard]] const MarkerTransfer& transfer() const { return transfer_; }
+  /// The carried marker force densities of the local markers (transfer().local_markers() order), for checkpoints.
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& carried() const { return carried_; }
+  void restore_carried(std::vector<Eigen::Vector3d> carried);
 
  private:
   const StaggeredLayout& layout_;

@@ -21,8 +21,9 @@ struct ForceRecord {
 
 class ForceHistory {
  public:
-  /// Opens `path` for writing on rank 0 (other ranks hold a closed stream and write nothing).
-  ForceHistory(const std::filesystem::path& path, bool writer);
+  /// Opens `path` for writing on rank 0 (other ranks hold a closed stream and write nothing). With
+  /// keep_through_step >= 0 (a resume) the rows up to that step are kept and later ones dropped.
+  ForceHistory(const std::filesystem::path& path, bool writer, long keep_through_step = -1);
   void write(const ForceRecord& record);
 
  private:

@@ -46,6 +46,16 @@ class FractionalStep {
   StepStats step();
   [[nodiscard]] double time() const { return time_; }
 
+  /// State beyond velocity and pressure that the next step reads (for checkpoints): the last potential
+  /// (the Poisson solver's initial guess) and the last convective term (Adams-Bashforth).
+  [[nodiscard]] Vec potential() const { return phi_; }
+  [[nodiscard]] Vec previous_convection() const { return convection_old_; }
+  /// Continues from a restored state at `time` (> 0: the next step is Adams-Bashforth, not Euler).
+  void restore_time(double time) {
+    time_ = time;
+    first_step_ = time <= 0.0;
+  }
+
  private:
   void predict(StepStats& stats);
   void set_boundary_rows(Vec rhs) const;

@@ -14,12 +14,15 @@ struct IbmRunOptions {
   std::string version;
   std::string command_line;
   bool progress = true;  ///< step, time, c_D, rate and ETA on stderr (rank 0), every few seconds
+  bool resume = false;   ///< continue from output_directory/checkpoint.h5 (same scene up to end.max_time and
+                         ///< output.checkpoint_interval, same ranks)
 };
 
 enum class RunStatus { converged, max_time_reached, diverged };
 
-/// Runs the scene. Bad input (scene values the grid or body cannot take, unused PETSc options) throws
-/// InputError before anything is written. A diverging run writes its summary with status "diverged" and
+/// Runs the scene. Bad input (scene values the grid or body cannot take, unused PETSc options, a resume
+/// without a matching checkpoint) throws InputError before anything is written. Checkpoints every
+/// output.checkpoint_interval and at the end (run_checkpoint.hpp). A diverging run writes its summary with status "diverged" and
 /// the step, location and cause, keeps the force history of the steps before, and returns `diverged`.
 RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options);
 

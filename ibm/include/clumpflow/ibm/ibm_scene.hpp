@@ -53,6 +53,7 @@ struct IbmScene {
   double marker_retraction = 0.3;   ///< inward marker shift, in h (Breugem 2012: 0.3 h for spheres)
   bool write_fields = false;        ///< HDF5 + XDMF of the final velocity and pressure
   int force_interval = 1;           ///< steps between rows of the force history
+  double checkpoint_interval = 10.0;  ///< d_V/U between checkpoints (also one at the end)
 };
 
 /// Reads and checks a scene; throws InputError naming file, line, key, value and expectation.

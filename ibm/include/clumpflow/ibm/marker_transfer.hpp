@@ -23,6 +23,8 @@ class MarkerTransfer {
   MarkerTransfer(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers);
 
   [[nodiscard]] const std::vector<geometry::SurfaceMarker>& local_markers() const { return markers_; }
+  /// Index in `all_markers` of each local marker.
+  [[nodiscard]] const std::vector<std::size_t>& global_indices() const { return global_indices_; }
   [[nodiscard]] double spacing() const { return h_; }
 
   /// Velocity at each local marker.
@@ -39,6 +41,7 @@ class MarkerTransfer {
   const StaggeredLayout& layout_;
   double h_ = 0.0;
   std::vector<geometry::SurfaceMarker> markers_;
+  std::vector<std::size_t> global_indices_;
 };
 
 }  // namespace clumpflow::ibm
