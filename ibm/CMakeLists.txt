@@ -18,6 +18,8 @@ add_library(clumpflow_ibm
   src/body_grid.cpp
   src/run_guards.cpp
   src/run_checkpoint.cpp
+  src/run_resume.cpp
+  src/coefficient_monitors.cpp
   src/force_history.cpp
   src/ibm_run.cpp
   src/field_output.cpp

@@ -16,15 +16,15 @@
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/ibm/body_grid.hpp"
 #include "clumpflow/ibm/control_volume_force.hpp"
-#include "clumpflow/ibm/convergence_monitor.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/field_output.hpp"
 #include "clumpflow/ibm/force_history.hpp"
 #include "clumpflow/ibm/fractional_step.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
 #include "clumpflow/ibm/run_checkpoint.hpp"
+#include "clumpflow/ibm/run_resume.hpp"
+#include "clumpflow/ibm/coefficient_monitors.hpp"
 #include "clumpflow/ibm/run_guards.hpp"
-#include "clumpflow/ibm/shedding_frequency.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
@@ -71,121 +71,6 @@ double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
   return values[values.size() / 2];
-}
-
-/// Six monitors, one per coefficient (c_D, c_L,y, c_L,z, c_T,x, c_T,y, c_T,z).
-class CoefficientMonitors {
- public:
-  explicit CoefficientMonitors(const IbmEndSpec& end) : end_(end) {
-    for (int c = 0; c < 6; ++c) {
-      steady_.emplace_back(end.tolerance);
-      unsteady_.emplace_back(end.tolerance, end.minimum_window);
-    }
-  }
-  void add_step(double time, const std::array<double, 6>& values) {
-    if (end_.mode == EndMode::unsteady)
-      for (std::size_t c = 0; c < 6; ++c) unsteady_[c].add(time, values[c]);
-  }
-  void add_check(double time, const std::array<double, 6>& values) {
-    if (end_.mode == EndMode::steady)
-      for (std::size_t c = 0; c < 6; ++c) steady_[c].add(time, values[c]);
-  }
-  [[nodiscard]] CoefficientEstimate estimate(std::size_t c) const {
-    return end_.mode == EndMode::steady ? steady_[c].estimate() : unsteady_[c].estimate();
-  }
-  /// The samples so far into `counters` (for a checkpoint), and back (on resume: adding them again restores the monitors).
-  void save(RunCounters& counters) const {
-    const bool steady = end_.mode == EndMode::steady;
-    counters.sample_times = steady ? steady_[0].times() : unsteady_[0].times();
-    for (std::size_t c = 0; c < 6; ++c) counters.sample_values[c] = steady ? steady_[c].values() : unsteady_[c].values();
-  }
-  void replay(const RunCounters& counters) {
-    for (std::size_t i = 0; i < counters.sample_times.size(); ++i)
-      for (std::size_t c = 0; c < 6; ++c) {
-        if (end_.mode == EndMode::steady) steady_[c].add(counters.sample_times[i], counters.sample_values[c][i]);
-        else unsteady_[c].add(counters.sample_times[i], counters.sample_values[c][i]);
-      }
-  }
-  /// Unsteady runs: the Strouhal number of the lift over the averaging window of c_D (null otherwise).
-  [[nodiscard]] Json strouhal() const {
-    if (end_.mode != EndMode::unsteady) return nullptr;
-    const double start = estimate(0).window_start;
-    const auto& times = unsteady_[1].times();
-    std::vector<double> t, y, z;
-    for (std::size_t i = 0; i < times.size(); ++i)
-      if (times[i] >= start) t.push_back(times[i]), y.push_back(unsteady_[1].values()[i]), z.push_back(unsteady_[2].values()[i]);
-    const auto shedding = shedding_frequency(t, y, z);
-    if (!shedding) return Json{{"value", nullptr}, {"note", "fewer than two lift cycles in the averaging window"}};
-    return Json{{"value", shedding->strouhal}, {"period", shedding->period}, {"cycles", shedding->cycles},
-                {"lift_rms", shedding->lift_rms}, {"window", {start, times.empty() ? 0.0 : times.back()}}};
-  }
-
- private:
-  IbmEndSpec end_;
-  std::vector<SteadyMonitor> steady_;
-  std::vector<UnsteadyMonitor> unsteady_;
-};
-
-Json scene_echo(const IbmScene& scene) {
-  return Json{{"file", scene.source.string()},
-              {"body", scene.body.description},
-              {"reynolds", scene.reynolds},
-              {"flow_direction_body_frame", {scene.flow_direction.x(), scene.flow_direction.y(), scene.flow_direction.z()}},
-              {"angle_degrees", scene.angle_degrees},
-              {"resolution_dv_over_h", scene.resolution},
-              {"domain", {{"upstream", scene.domain.upstream}, {"downstream", scene.domain.downstream}, {"lateral", scene.domain.lateral},
-                          {"margin", scene.domain.margin}, {"stretch_ratio", scene.domain.stretch_ratio},
-                          {"lateral_boundary", scene.domain.periodic_lateral ? "periodic" : "free_slip"}}},
-              {"cfl", scene.cfl},
-              {"end", {{"mode", scene.end.mode == EndMode::steady ? "steady" : "unsteady"}, {"max_time", scene.end.max_time},
-                       {"tolerance", scene.end.tolerance}, {"check_interval", scene.end.check_interval},
-                       {"minimum_window", scene.end.minimum_window}}},
-              {"forcing", {{"iterations", scene.forcing_iterations}, {"retraction_over_h", scene.marker_retraction}}},
-              {"output", {{"fields", scene.write_fields}, {"force_interval", scene.force_interval}, {"checkpoint_interval", scene.checkpoint_interval}}}};
-}
-
-/// The scene echo without the keys a resume may change (end.max_time, output.checkpoint_interval) and the
-/// scene file's path (the file may be moved or renamed).
-std::string resumable_scene(Json echo) {
-  echo.erase("file");
-  echo["end"].erase("max_time");
-  echo["output"].erase("checkpoint_interval");
-  return echo.dump();
-}
-
-/// Dotted path of the first value that differs between two JSON objects ("" if equal).
-std::string first_difference(const Json& a, const Json& b, const std::string& prefix = "") {
-  if (a == b) return "";
-  if (!a.is_object() || !b.is_object()) return prefix;
-  for (const auto& [key, value] : a.items()) {
-    const std::string path = prefix.empty() ? key : prefix + "." + key;
-    if (!b.contains(key)) return path;
-    if (const auto inner = first_difference(value, b[key], path); !inner.empty()) return inner;
-  }
-  return prefix.empty() ? std::string("(a key the checkpoint lacks)") : prefix;
-}
-
-/// On --resume: the checkpoint's counters, after checking it belongs to this scene and rank count.
-RunCounters checked_resume(const IbmScene& scene, const std::filesystem::path& checkpoint, int ranks) {
-  if (!std::filesystem::exists(checkpoint)) {
-    throw_input_error("command line", "--resume", checkpoint.string(), "an output folder holding checkpoint.h5 of this scene (run without --resume first)");
-  }
-  RunCounters counters = read_run_counters(checkpoint);
-  const std::string here = resumable_scene(scene_echo(scene));
-  if (counters.scene != here) {
-    const Json now = Json::parse(here), before = Json::parse(counters.scene);
-    const auto key = first_difference(now, before);
-    std::string pointer = "/" + key;
-    std::replace(pointer.begin(), pointer.end(), '.', '/');
-    const Json::json_pointer at(pointer);
-    const std::string was = before.contains(at) ? before[at].dump() : "absent";
-    throw_input_error(scene.source.string(), key, now.contains(at) ? now[at].dump() : "absent",
-                      "the checkpointed run's value " + was + " (only end.max_time and output.checkpoint_interval may change on --resume)");
-  }
-  if (counters.ranks != ranks) {
-    throw_input_error("command line", "mpiexec -n", std::to_string(ranks), fmt::format("{} ranks, as in the checkpointed run", counters.ranks));
-  }
-  return counters;
 }
 
 }  // namespace
@@ -271,7 +156,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     counters.velocity_iterations = velocity_iterations, counters.next_check = next_check, counters.step_seconds = step_seconds;
     counters.wall_seconds = wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     counters.last = last, counters.last_control_volume = {last_control_volume.x(), last_control_volume.y(), last_control_volume.z()};
-    counters.scene = resumable_scene(scene_echo(scene)), counters.ranks = ranks;
+    counters.scene = resumable_scene(scene), counters.ranks = ranks;
     monitors.save(counters);
     write_run_checkpoint(checkpoint_path, solver, forcing, body.markers.size(), counters);
   };
