@@ -1,11 +1,26 @@
 """Shared pieces of the resolved-run studies: write a scene, run `clumpflow ibm` under mpiexec unless the case
 finished before (so a killed study resumes), and read its summary."""
+import argparse
 import json
 import os
 import subprocess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_BINARY = os.path.join(ROOT, "build", "clumpflow")
+
+
+def sphere_study_arguments(description, subset_option, subset_help):
+    """The command line shared by the sphere studies (output folder shared too: their common cases run once);
+    returns the parsed arguments and the study.json beside the calling script."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--binary", default=DEFAULT_BINARY)
+    parser.add_argument("--ranks", type=int, default=2)
+    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere"))
+    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
+    parser.add_argument(subset_option, help=subset_help)
+    parser.add_argument("--resolutions", help="comma-separated subset of the resolutions to run (default: all)")
+    parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
+    return parser.parse_args()
 
 
 def finished_summary(folder):

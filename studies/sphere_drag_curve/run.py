@@ -8,7 +8,6 @@ Re with the references. Cases of PetIBM's domain are also run once in a domain t
 domain_check), and the Richardson value is corrected by that ratio. --check exits 1 when a case at the check
 resolution misses max_error, an extrapolated (and domain-corrected) value misses max_richardson_error, or a case
 is missing."""
-import argparse
 import csv
 import json
 import os
@@ -16,7 +15,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
-from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
+from ibm_cases import check_status, domain_block, run_case, sphere_study_arguments  # noqa: E402
 from richardson import richardson  # noqa: E402
 
 
@@ -60,15 +59,7 @@ def domain_effect(study, rows, domain_rows, re):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--binary", default=DEFAULT_BINARY)
-    parser.add_argument("--ranks", type=int, default=2)
-    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere"))
-    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
-    parser.add_argument("--reynolds", help="comma-separated subset of the study's Reynolds numbers to run (default: all)")
-    parser.add_argument("--resolutions", help="comma-separated subset of the resolutions to run (default: all)")
-    parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
-    args = parser.parse_args()
+    args = sphere_study_arguments(__doc__, "--reynolds", "comma-separated subset of the study's Reynolds numbers to run (default: all)")
     with open(os.path.join(HERE, "study.json")) as f:
         study = json.load(f)
     os.makedirs(args.output, exist_ok=True)

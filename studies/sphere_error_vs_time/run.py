@@ -4,7 +4,6 @@ study.json (finished cases are skipped, so a killed study resumes), then tabulat
 reference, cells, steps, wall time, seconds per step per million cells and Poisson iterations; a generalised
 Richardson extrapolation over the resolutions of each (Re, domain); and plots error against wall time.
 --check exits 1 when the headline numbers miss the issue's targets."""
-import argparse
 import csv
 import json
 import os
@@ -12,7 +11,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
-from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
+from ibm_cases import check_status, domain_block, run_case, sphere_study_arguments  # noqa: E402
 from richardson import richardson  # noqa: E402
 
 
@@ -30,15 +29,7 @@ def scene_text(study, re, resolution, domain):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__)
-    parser.add_argument("--binary", default=DEFAULT_BINARY)
-    parser.add_argument("--ranks", type=int, default=2)
-    parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "sphere"))
-    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
-    parser.add_argument("--domains", help="comma-separated subset of the study's domains to run (default: all)")
-    parser.add_argument("--resolutions", help="comma-separated subset of the study's resolutions to run (default: all)")
-    parser.add_argument("--check", action="store_true", help="exit 1 if the targets of study.json 'check' are missed")
-    args = parser.parse_args()
+    args = sphere_study_arguments(__doc__, "--domains", "comma-separated subset of the study's domains to run (default: all)")
     with open(os.path.join(HERE, "study.json")) as f:
         study = json.load(f)
     os.makedirs(args.output, exist_ok=True)
