@@ -98,7 +98,7 @@ def main():
         print(f"{r['re']:5g} {r['domain']:>7} {r['resolution']:4d} {r['cells']:8d} {r['steps']:6d} {r['wall_seconds']:7.0f} "
               f"{r['c_d']:9.4f} {unc} {r['c_d_control_volume']:8.4f} {r['mean_lift']:7.4f} {st} {r['reference']:7.4f} "
               f"{100 * r['error']:+7.2f}%")
-    extrapolations = []
+    extrapolations, missing_extrapolations = [], []
     for re_text, case in study["cases"].items():
         points = sorted([(1.0 / r["resolution"], r["c_d"]) for r in rows if r["re"] == float(re_text)])
         if len(points) >= 3:
@@ -117,7 +117,13 @@ def main():
                 print(f"Richardson Re {re_text}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
                       f"observed order {result['order']:.2f}")
             else:
-                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}")
+                missing_extrapolations.append(float(re_text))
+                finest = points[0][1]
+                factor = domain_effect(study, rows, domain_rows, float(re_text))
+                best = finest * factor if factor is not None else finest
+                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}; "
+                      f"finest grid{' times the domain factor' if factor is not None else ''}: {best:.4f} "
+                      f"({100 * (best / case['reference'] - 1.0):+.2f}%)")
     with open(os.path.join(args.output, "drag_curve_richardson.json"), "w") as f:
         json.dump(extrapolations, f, indent=2)
     plot(study, rows, extrapolations, os.path.join(args.output, "drag_curve.png"))
@@ -131,7 +137,8 @@ def main():
             error = e.get("corrected_error", e["error"])
             if abs(error) > c["max_richardson_error"]:
                 failures.append(f"Re {e['re']:g} Richardson: error {100 * error:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
-        return check_status(failures, len(rows), expected)
+        failures += [f"Re {re:g}: no Richardson value (no monotone convergence)" for re in missing_extrapolations]
+        return check_status(failures, len(rows) + len(domain_rows), expected)
     return 0
 
 
