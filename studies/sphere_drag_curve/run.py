@@ -151,16 +151,21 @@ def plot(study, rows, extrapolations, path):
         print("matplotlib missing: no plot (apt-get install python3-matplotlib)")
         return
     figure, axis = plt.subplots(figsize=(6.5, 4.5))
-    res = [float(r) for r in study["cases"]]
-    axis.loglog(res, [c["reference"] for c in study["cases"].values()], "k*", markersize=9, label="reference (study.json)")
     for resolution, marker in zip((8, 12, 16, 24), "os^v"):
         chosen = [r for r in rows if r["resolution"] == resolution]
         if chosen:
-            axis.loglog([r["re"] for r in chosen], [r["c_d"] for r in chosen], marker, fillstyle="none", label=f"D/h = {resolution}")
+            axis.semilogx([r["re"] for r in chosen], [100 * r["error"] for r in chosen], marker + "-", fillstyle="none",
+                          label=f"D/h = {resolution}")
     if extrapolations:
-        axis.loglog([e["re"] for e in extrapolations], [e["extrapolated"] for e in extrapolations], "rx", label="Richardson")
+        axis.semilogx([e["re"] for e in extrapolations], [100 * e["error"] for e in extrapolations], "kx", label="Richardson")
+        corrected = [e for e in extrapolations if "corrected_error" in e]
+        axis.semilogx([e["re"] for e in corrected], [100 * e["corrected_error"] for e in corrected], "r*", markersize=9,
+                      label="Richardson x domain factor")
+    for level in (-2, 2):
+        axis.axhline(level, color="grey", linestyle=":", linewidth=1)
+    axis.axhline(0, color="black", linewidth=0.8)
     axis.set_xlabel("Re")
-    axis.set_ylabel("c_D")
+    axis.set_ylabel("c_D error against the reference of study.json (%)")
     axis.set_title("Resolved sphere drag curve")
     axis.grid(True, which="both", alpha=0.3)
     axis.legend(fontsize=8)
