@@ -15,6 +15,7 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/ibm/body_grid.hpp"
+#include "clumpflow/ibm/coefficient_monitors.hpp"
 #include "clumpflow/ibm/control_volume_force.hpp"
 #include "clumpflow/ibm/face_loops.hpp"
 #include "clumpflow/ibm/field_output.hpp"
@@ -22,9 +23,8 @@
 #include "clumpflow/ibm/fractional_step.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
 #include "clumpflow/ibm/run_checkpoint.hpp"
-#include "clumpflow/ibm/run_resume.hpp"
-#include "clumpflow/ibm/coefficient_monitors.hpp"
 #include "clumpflow/ibm/run_guards.hpp"
+#include "clumpflow/ibm/run_resume.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
