@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "dem_settling_scenes.hpp"
@@ -31,8 +32,11 @@ int main(int argc, char** argv) {
   fmt::print("time_step_check = {}\n", dem::describe(engine->time_step_report(std::sqrt(2 * 9.81 * scene.insertion_height))));
 
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   engine->run(steps);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Processor time of this process: on a shared core it leaves out the time others ran (wall time does not).
+  const double cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
 
   // Bed height H = 2 <z> over the sphere centres (a uniform bed from 0 to H has mean height H/2).
   double z_sum = 0.0;
@@ -41,6 +45,7 @@ int main(int argc, char** argv) {
   // Mean coordination: touching sphere pairs of different clumps, 2 × pairs per sphere (walls not counted).
   const double coordination = 2.0 * static_cast<double>(engine->sphere_contact_count()) / static_cast<double>(spheres);
   fmt::print("wall_time_s = {:.3f}\n", seconds);
+  fmt::print("cpu_time_s = {:.3f}\n", cpu_seconds);
   fmt::print("us_per_particle_step = {:.4f}\n", 1e6 * seconds / (static_cast<double>(inserted) * static_cast<double>(steps)));
   fmt::print("us_per_sphere_step = {:.4f}\n", 1e6 * seconds / (static_cast<double>(spheres) * static_cast<double>(steps)));
   fmt::print("bed_height_m = {:.5f}\n", bed_height);

@@ -9,6 +9,8 @@ add_library(clumpflow_dem_engine
   src/mesh_wall.cpp
   src/mesh_wall_tree.cpp
   src/engine_walls.cpp
+  src/engine_pairs.cpp
+  src/pair_block.cpp
   src/neighbour_list.cpp
   src/rigid_body.cpp
   src/time_step.cpp

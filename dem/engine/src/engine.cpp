@@ -143,6 +143,21 @@ void Engine::rebuild_template_pairs() {
                                  : 0.0;
       c.effective_mass = mass;
     }
+  const auto same = [](const TemplatePairConstants& x, const TemplatePairConstants& y) {
+    return x.friction == y.friction && x.effective_mass == y.effective_mass && x.normal_stiffness == y.normal_stiffness &&
+           x.tangential_stiffness == y.tangential_stiffness && x.normal_damping == y.normal_damping &&
+           x.tangential_damping == y.tangential_damping;
+  };
+  template_pairs_uniform_ = std::all_of(template_pairs_.begin(), template_pairs_.end(),
+                                        [&](const TemplatePairConstants& c) { return same(c, template_pairs_[0]); });
+  // One sphere radius r in every template: R* = r r/(r + r) for every pair, computed once.
+  const double radius = templates_.front().sphere_radii.front();
+  const bool one_radius = std::all_of(templates_.begin(), templates_.end(), [&](const ClumpTemplate& t) {
+    return std::all_of(t.sphere_radii.begin(), t.sphere_radii.end(), [&](double r) { return r == radius; });
+  });
+  common_effective_radius_ = one_radius ? radius * radius / (radius + radius) : 0.0;
+  all_centred_spheres_ = std::all_of(template_is_centred_sphere_.begin(), template_is_centred_sphere_.end(),
+                                     [](std::uint8_t centred) { return centred != 0; });
 }
 
 const ContactHistory* Engine::find_sphere_contact(const ContactKey& key) const {
@@ -257,8 +272,7 @@ void Engine::compute_forces(bool update_history) {
   }
   elastic_energy_ = 0.0;
   sphere_contact_count_ = 0;
-  for (std::size_t k = 0; k < contact_pairs_.size(); ++k)
-    add_sphere_contact(k, contact_pairs_[k].first, contact_pairs_[k].second, update_history);
+  compute_pair_forces(update_history);
   wall_poses_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
@@ -388,94 +402,6 @@ void Engine::build_neighbours() {
   wall_triangles_.resize(walls_.size());
   wall_candidates_time_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) build_wall_candidates(w);
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Contacts. The normal n points from the second body to the first; the contact point is the middle of
-// the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
-
-void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history) {
-  // a, b come ordered by sphere id (build_neighbours): the history frame has the smaller id first.
-  const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
-  const double radius_a = spheres_.radius[a];
-  const double radius_sum = radius_a + spheres_.radius[b];
-  const double distance_squared = separation.squaredNorm();
-  if (distance_squared >= radius_sum * radius_sum) {
-    if (pair_touching_[pair]) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
-      pair_history_[pair] = ContactHistory{};
-      pair_touching_[pair] = 0;
-    }
-    return;
-  }
-  const double distance = std::sqrt(distance_squared);
-  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation * (1.0 / distance)) : Eigen::Vector3d::UnitX();
-
-  const std::uint32_t pa = spheres_.owner[a];
-  const std::uint32_t pb = spheres_.owner[b];
-  const TemplatePairConstants& constants = template_pairs_[sphere_template_[a] * templates_.size() + sphere_template_[b]];
-  const double overlap = radius_sum - distance;
-  const double effective_radius = radius_a * spheres_.radius[b] / radius_sum;
-  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * overlap) * normal;
-  const Eigen::Vector3d arm_a = point - particles_.position[pa];
-  const Eigen::Vector3d arm_b = point - particles_.position[pb];
-  const Eigen::Vector3d& omega_a = particles_.angular_velocity[pa];
-  const Eigen::Vector3d& omega_b = particles_.angular_velocity[pb];
-  const Eigen::Vector3d relative_velocity =
-      (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
-
-  ContactHistory& history = pair_history_[pair];
-  pair_touching_[pair] = 1;
-  ++sphere_contact_count_;
-  Eigen::Vector3d force;
-  Eigen::Vector3d rolling_torque = Eigen::Vector3d::Zero();
-  if (settings_.contact.rolling == RollingModel::none) {
-    // hertz_mindlin() without rolling resistance, with the per-template-pair factors (same law, same order of
-    // operations up to the factoring of the damping square roots).
-    const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
-    const double quarter_power = std::sqrt(sqrt_radius_overlap);  // (R*δ)^(1/4)
-    const double normal_velocity = relative_velocity.dot(normal);
-    const double elastic_force = constants.normal_stiffness * sqrt_radius_overlap * overlap;
-    double normal_force = elastic_force - constants.normal_damping * quarter_power * normal_velocity;
-    if (settings_.contact.limit_normal_force && normal_force < 0.0) normal_force = 0.0;
-    elastic_energy_ += 0.4 * elastic_force * overlap;
-    const Eigen::Vector3d tangential_velocity = relative_velocity - normal_velocity * normal;
-    Eigen::Vector3d xi = history.tangential_displacement;
-    if (update_history) xi = detail::rotate_into_tangent_plane(xi, normal) + tangential_velocity * settings_.time_step;
-    const double tangential_stiffness = constants.tangential_stiffness * sqrt_radius_overlap;
-    const double friction_limit = constants.friction * std::abs(normal_force);
-    Eigen::Vector3d tangential_force = -tangential_stiffness * xi;
-    const double spring_force = tangential_force.norm();
-    if (friction_limit <= 0.0) {
-      tangential_force.setZero();
-      xi.setZero();
-    } else if (spring_force > friction_limit) {
-      tangential_force *= friction_limit / spring_force;
-      xi = -tangential_force / tangential_stiffness;
-    } else {
-      tangential_force -= (constants.tangential_damping * quarter_power) * tangential_velocity;
-    }
-    if (update_history) history.tangential_displacement = xi;
-    force = normal_force * normal + tangential_force;
-  } else {
-    ContactKinematics contact;
-    contact.normal = normal;
-    contact.overlap = overlap;
-    contact.effective_radius = effective_radius;
-    contact.effective_mass = constants.effective_mass;
-    contact.relative_velocity = relative_velocity;
-    contact.relative_angular_velocity = omega_a - omega_b;
-    const PairCoefficients& coefficients =
-        materials_.pair(templates_[sphere_template_[a]].material, templates_[sphere_template_[b]].material);
-    const ContactForces f = detail::hertz_mindlin_inline(contact, coefficients, settings_.contact,
-                                                         settings_.time_step, update_history, history);
-    force = f.force;
-    rolling_torque = f.rolling_torque;
-    elastic_energy_ += f.elastic_energy;
-  }
-  particles_.force[pa] += force;
-  particles_.force[pb] -= force;
-  particles_.torque[pa] += arm_a.cross(force) + rolling_torque;
-  particles_.torque[pb] -= arm_b.cross(force) + rolling_torque;
 }
 
 // Particles in the order of the cells (edge 2 × the largest bounding radius, z-major) their centres are in:

@@ -34,6 +34,11 @@
 
 namespace clumpflow::dem {
 
+namespace detail {
+struct PairBlock;
+struct PairBlockSettings;
+}  // namespace detail
+
 /// A NaN or infinity appeared in the state: says which particle and step (architecture: numerical guards).
 class NonFiniteStateError : public std::runtime_error {
  public:
@@ -147,6 +152,9 @@ class Engine {
 
   void rebuild_sphere_arrays();
   void build_neighbours();
+  void compute_pair_forces(bool update_history);
+  void evaluate_pair_block(detail::PairBlock& block, const std::uint32_t* lane_pair, std::size_t count,
+                           const detail::PairBlockSettings& block_settings);
   void add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history);
   void build_wall_candidates(std::size_t wall);
   void update_wall_candidates();
@@ -188,6 +196,9 @@ class Engine {
     double tangential_damping = 0.0;    // −2√(5/6) β √(8 G* m*), 0 without tangential damping
   };
   std::vector<TemplatePairConstants> template_pairs_;  // templates² entries
+  bool template_pairs_uniform_ = true;                 // all entries equal (one template, or alike ones)
+  double common_effective_radius_ = 0.0;               // R* of every sphere pair when all spheres have one radius, else 0
+  bool all_centred_spheres_ = false;                   // every template one sphere at its centre of mass
   std::vector<ContactHistory> pair_history_;
   std::vector<std::uint8_t> pair_touching_;
   std::size_t sphere_contact_count_ = 0;
