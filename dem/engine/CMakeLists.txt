@@ -11,6 +11,7 @@ add_library(clumpflow_dem_engine
   src/engine_walls.cpp
   src/engine_pairs.cpp
   src/pair_block.cpp
+  src/isotropic_rotation.cpp
   src/neighbour_list.cpp
   src/rigid_body.cpp
   src/time_step.cpp
@@ -24,3 +25,6 @@ target_include_directories(clumpflow_dem_engine PUBLIC include)
 target_link_libraries(clumpflow_dem_engine PUBLIC clumpflow::geometry clumpflow::core Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt CGAL::CGAL)
 # CGAL stays inside src/mesh_wall_tree.cpp; its boost::optional trips -Wmaybe-uninitialized when inlined.
 set_source_files_properties(src/mesh_wall_tree.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The SIMD kernels built with CLUMPFLOW_ARCH=x86-64-v4: GCC 12's avx512fintrin.h seeds _mm512_sqrt_pd with a
+# self-initialised _mm512_undefined_pd(), which -Wmaybe-uninitialized reports once inlined here.
+set_source_files_properties(src/pair_block.cpp src/isotropic_rotation.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

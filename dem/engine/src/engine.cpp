@@ -11,6 +11,7 @@
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
 #include "hertz_mindlin_inline.hpp"
+#include "isotropic_rotation.hpp"
 
 namespace clumpflow::dem {
 namespace {
@@ -150,12 +151,12 @@ void Engine::rebuild_template_pairs() {
   };
   template_pairs_uniform_ = std::all_of(template_pairs_.begin(), template_pairs_.end(),
                                         [&](const TemplatePairConstants& c) { return same(c, template_pairs_[0]); });
-  // One sphere radius r in every template: R* = r r/(r + r) for every pair, computed once.
+  // One sphere radius in every template: the pair kernel takes r and R* once instead of per contact.
   const double radius = templates_.front().sphere_radii.front();
   const bool one_radius = std::all_of(templates_.begin(), templates_.end(), [&](const ClumpTemplate& t) {
     return std::all_of(t.sphere_radii.begin(), t.sphere_radii.end(), [&](double r) { return r == radius; });
   });
-  common_effective_radius_ = one_radius ? radius * radius / (radius + radius) : 0.0;
+  common_sphere_radius_ = one_radius ? radius : 0.0;
   all_centred_spheres_ = std::all_of(template_is_centred_sphere_.begin(), template_is_centred_sphere_.end(),
                                      [](std::uint8_t centred) { return centred != 0; });
 }
@@ -213,36 +214,23 @@ void Engine::kick(double half_step) {
 
 // x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
 // An isotropic body (a sphere) turns about its fixed L at the constant rate ω = L/I: the exact free rotation,
-// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation.
+// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation. Those bodies are
+// turned several at a time (isotropic_rotation.hpp).
 void Engine::drift(double step) {
+  isotropic_scratch_.clear();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
-    const ClumpTemplate& t = templates_[k];
     particles_.position[p] += step * particles_.velocity[p];
     if (template_is_isotropic_[k]) {
-      const Eigen::Vector3d& omega = particles_.angular_velocity[p];
-      const double x2 = 0.25 * step * step * omega.squaredNorm();  // (θ/2)², θ = |ω| h
-      if (x2 == 0.0) continue;
-      // turn = (cos(θ/2), sin(θ/2) ω/|ω|) = (cos x, (h/2) ω sin(x)/x): Taylor series in x² while x < 0.01
-      // (truncation below 1e-22, i.e. exact in double precision), the library functions otherwise.
-      double cos_half = 0.0, sinc_half = 0.0;
-      if (x2 < 1e-4) {
-        cos_half = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)));
-        sinc_half = 1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0));
-      } else {
-        const double x = std::sqrt(x2);
-        cos_half = std::cos(x);
-        sinc_half = std::sin(x) / x;
-      }
-      const Eigen::Vector3d axis_part = (0.5 * step * sinc_half) * omega;
-      const Eigen::Quaterniond turn(cos_half, axis_part.x(), axis_part.y(), axis_part.z());
-      particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
+      isotropic_scratch_.push_back(static_cast<std::uint32_t>(p));
       continue;
     }
+    const ClumpTemplate& t = templates_[k];
     no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
     particles_.angular_velocity[p] =
         angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
   }
+  detail::turn_isotropic(particles_.orientation, particles_.angular_velocity, isotropic_scratch_, step);
 }
 
 // x_s = x + R(q) s_body for every sphere (spheres are stored particle by particle, in template order).

@@ -27,9 +27,15 @@ void Engine::compute_pair_forces(bool update_history) {
     block.values[detail::kNormalDamping].fill(c.normal_damping);
     block.values[detail::kTangentialDamping].fill(c.tangential_damping);
   }
-  if (common_effective_radius_ > 0.0) block.values[detail::kEffectiveRadius].fill(common_effective_radius_);
+  const double radius = common_sphere_radius_;
+  const bool one_radius = radius > 0.0;
+  if (one_radius) {
+    block.values[detail::kRadiusA].fill(radius);
+    block.values[detail::kRadiusB].fill(radius);
+    block.values[detail::kEffectiveRadius].fill(radius * radius / (radius + radius));  // R* = r_a r_b/(r_a + r_b)
+  }
   const detail::PairBlockSettings block_settings{settings_.time_step, update_history, settings_.contact.limit_normal_force,
-                                                 common_effective_radius_ > 0.0};
+                                                 one_radius, all_centred_spheres_};
   // Distance screen: every pair writes its separation into the next free lane, a touching one keeps it.
   std::size_t count = 0;
   for (std::size_t k = 0; k < contact_pairs_.size(); ++k) {
@@ -68,22 +74,25 @@ void Engine::evaluate_pair_block(detail::PairBlock& block, const std::uint32_t* 
     block.values[x + 1][lane] = v.y();
     block.values[x + 2][lane] = v.z();
   };
+  const bool centred = block_settings.centred_spheres;
+  const bool one_radius = block_settings.effective_radius_given;
   for (std::size_t lane = 0; lane < count; ++lane) {
     const std::uint32_t k = lane_pair[lane];
     const auto [a, b] = contact_pairs_[k];
     const std::uint32_t pa = spheres_.owner[a];
     const std::uint32_t pb = spheres_.owner[b];
-    put(kSphereAX, lane, spheres_.position[a]);
-    // A centred sphere's clump centre is its own centre (the same numbers, already in cache).
-    put(kCentreAX, lane, all_centred_spheres_ ? spheres_.position[a] : particles_.position[pa]);
-    put(kCentreBX, lane, all_centred_spheres_ ? spheres_.position[b] : particles_.position[pb]);
-    put(kVelocityAX, lane, particles_.velocity[pa]);
-    put(kVelocityBX, lane, particles_.velocity[pb]);
+    if (!centred) {
+      put(kOffsetAX, lane, spheres_.position[a] - particles_.position[pa]);
+      put(kOffsetBX, lane, spheres_.position[a] - particles_.position[pb]);
+    }
+    put(kVelocityX, lane, particles_.velocity[pa] - particles_.velocity[pb]);
     put(kOmegaAX, lane, particles_.angular_velocity[pa]);
     put(kOmegaBX, lane, particles_.angular_velocity[pb]);
     put(kSpringX, lane, pair_history_[k].tangential_displacement);
-    block.values[kRadiusA][lane] = spheres_.radius[a];
-    block.values[kRadiusB][lane] = spheres_.radius[b];
+    if (!one_radius) {
+      block.values[kRadiusA][lane] = spheres_.radius[a];
+      block.values[kRadiusB][lane] = spheres_.radius[b];
+    }
     if (!template_pairs_uniform_) {
       const TemplatePairConstants& c = template_pairs_[sphere_template_[a] * templates_.size() + sphere_template_[b]];
       block.values[kFriction][lane] = c.friction;

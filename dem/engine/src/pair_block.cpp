@@ -71,12 +71,13 @@ void evaluate(const Rows& rows, const PairBlockSettings& settings) {
   const Lanes overlap = radius_sum - distance;
   const Lanes effective_radius = settings.effective_radius_given ? rows.load(kEffectiveRadius)
                                                                  : radius_a * rows.load(kRadiusB) / radius_sum;  // R* = r_a r_b/(r_a + r_b)
-  const Vector point = rows.load3(kSphereAX) - (radius_a - 0.5 * overlap) * normal;
-  const Vector arm_a = point - rows.load3(kCentreAX);
-  const Vector arm_b = point - rows.load3(kCentreBX);
+  // Lever arms c − X_a = (x_a − X_a) − (r_a − δ/2) n and c − X_b = (x_a − X_b) − (r_a − δ/2) n.
+  const Vector lever = (radius_a - 0.5 * overlap) * normal;
+  const Vector arm_a = settings.centred_spheres ? Vector{zero, zero, zero} - lever : rows.load3(kOffsetAX) - lever;
+  const Vector arm_b = settings.centred_spheres ? separation - lever : rows.load3(kOffsetBX) - lever;
   // v = (v_a + ω_a × (c − X_a)) − (v_b + ω_b × (c − X_b)).
-  const Vector velocity = (rows.load3(kVelocityAX) + cross(rows.load3(kOmegaAX), arm_a)) -
-                          (rows.load3(kVelocityBX) + cross(rows.load3(kOmegaBX), arm_b));
+  const Vector velocity =
+      rows.load3(kVelocityX) + (cross(rows.load3(kOmegaAX), arm_a) - cross(rows.load3(kOmegaBX), arm_b));
 
   // F_n = k_n δ − γ_n v_n with k_n = 4/3 E* √(R*δ), γ_n = [−2√(5/6) β √(2E* m*)] (R*δ)^(1/4) (Tsuji et al. 1992).
   const Lanes sqrt_radius_overlap = stdx::sqrt(effective_radius * overlap);
@@ -95,14 +96,17 @@ void evaluate(const Rows& rows, const PairBlockSettings& settings) {
   const Lanes tangential_stiffness = rows.load(kTangentialStiffness) * sqrt_radius_overlap;
   const Lanes friction_limit = rows.load(kFriction) * stdx::abs(normal_force);
   const Vector elastic_tangential = (-tangential_stiffness) * spring;
-  const Lanes spring_force = stdx::sqrt(dot(elastic_tangential, elastic_tangential));
+  const Lanes spring_force_squared = dot(elastic_tangential, elastic_tangential);
   const Mask no_friction = friction_limit <= 0.0;
-  const Mask sliding = !no_friction && spring_force > friction_limit;
+  const Mask sliding = !no_friction && spring_force_squared > friction_limit * friction_limit;  // k_t|ξ| > μ|F_n|
   Vector tangential_force =
       elastic_tangential - (rows.load(kTangentialDamping) * quarter_power) * tangential_velocity;
-  const Vector cut = (friction_limit / spring_force) * elastic_tangential;
-  select(sliding, tangential_force, cut);
-  select(sliding, spring, Vector{-cut.x / tangential_stiffness, -cut.y / tangential_stiffness, -cut.z / tangential_stiffness});
+  if (stdx::any_of(sliding)) {  // the square root and division only when some lane slides
+    // F_t = −k_t ξ μ|F_n|/(k_t|ξ|), and the spring that gives it: ξ ← ξ μ|F_n|/(k_t|ξ|).
+    const Lanes cut = friction_limit / stdx::sqrt(spring_force_squared);
+    select(sliding, tangential_force, cut * elastic_tangential);
+    select(sliding, spring, cut * spring);
+  }
   select(no_friction, tangential_force, Vector{zero, zero, zero});
   select(no_friction, spring, Vector{zero, zero, zero});
   if (settings.update_history) rows.store3(kSpringX, spring);

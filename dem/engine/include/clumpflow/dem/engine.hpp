@@ -197,7 +197,7 @@ class Engine {
   };
   std::vector<TemplatePairConstants> template_pairs_;  // templates² entries
   bool template_pairs_uniform_ = true;                 // all entries equal (one template, or alike ones)
-  double common_effective_radius_ = 0.0;               // R* of every sphere pair when all spheres have one radius, else 0
+  double common_sphere_radius_ = 0.0;                  // the radius of every sphere when all have one, else 0
   bool all_centred_spheres_ = false;                   // every template one sphere at its centre of mass
   std::vector<ContactHistory> pair_history_;
   std::vector<std::uint8_t> pair_touching_;
@@ -207,6 +207,7 @@ class Engine {
   std::vector<std::uint8_t> template_is_isotropic_;
   std::vector<double> template_inverse_mass_;     // 1/M, 1/kg
   std::vector<double> template_inverse_inertia_;  // 1/I_1, used when isotropic
+  std::vector<std::uint32_t> isotropic_scratch_;  // drift: the isotropic particles of this step
   ContactHistoryStore wall_history_;
   double elastic_energy_ = 0.0;
   double time_ = 0.0;
