@@ -6,7 +6,6 @@
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
@@ -62,6 +61,7 @@ std::size_t Engine::add_wall(Wall wall) {
     throw_input_error(fmt::format("wall '{}'", wall.name), "material", fmt::format("{}", wall.material),
                       fmt::format("a material index below {}", materials_.size()));
   walls_.push_back(std::move(wall));
+  rebuild_template_pairs();
   prepared_ = false;
   return walls_.size() - 1;
 }
@@ -124,26 +124,34 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
 }
 
-// Per template pair: m* of the two clumps and the factors of the Hertz–Mindlin law that do not depend on the
-// contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
+// Per template pair (and per template and wall, with m* = M): m* and the factors of the Hertz–Mindlin law that
+// do not depend on the contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
 // γ_n = −2√(5/6) β √(S_n m*) = [−2√(5/6) β √(2 E* m*)] (R*δ)^(1/4), γ_t = [−2√(5/6) β √(8 G* m*)] (R*δ)^(1/4).
 void Engine::rebuild_template_pairs() {
+  const auto factors = [&](std::size_t material_a, std::size_t material_b, double mass) {
+    const PairCoefficients& pair = materials_.pair(material_a, material_b);
+    TemplatePairConstants c;
+    c.friction = pair.friction;
+    c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
+    c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
+    c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
+    c.tangential_damping = settings_.contact.tangential_damping
+                               ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
+                               : 0.0;
+    c.effective_mass = mass;
+    return c;
+  };
   const std::size_t n = templates_.size();
   template_pairs_.assign(n * n, TemplatePairConstants{});
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) {
-      const PairCoefficients& pair = materials_.pair(templates_[a].material, templates_[b].material);
-      const double mass = templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass);
-      TemplatePairConstants& c = template_pairs_[a * n + b];
-      c.friction = pair.friction;
-      c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
-      c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
-      c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
-      c.tangential_damping = settings_.contact.tangential_damping
-                                 ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
-                                 : 0.0;
-      c.effective_mass = mass;
-    }
+  template_walls_.assign(n * walls_.size(), TemplatePairConstants{});
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b)
+      template_pairs_[a * n + b] = factors(templates_[a].material, templates_[b].material,
+                                           templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass));
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      template_walls_[a * walls_.size() + w] = factors(templates_[a].material, walls_[w].material, templates_[a].mass);
+  }
+  if (n == 0) return;
   const auto same = [](const TemplatePairConstants& x, const TemplatePairConstants& y) {
     return x.friction == y.friction && x.effective_mass == y.effective_mass && x.normal_stiffness == y.normal_stiffness &&
            x.tangential_stiffness == y.tangential_stiffness && x.normal_damping == y.normal_damping &&
@@ -278,7 +286,7 @@ void Engine::compute_forces(bool update_history) {
 }
 
 // Fast screen first: x − x is exactly 0 for a finite x and NaN for ±inf or NaN, so a sum of them over the raw
-// state (four independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
+// state (sixteen independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
 // the culprit searched for. After the drift the positions and orientations are screened (before the neighbour
 // search sees them), at the end of the step the velocities and angular momenta (a non-finite force or torque
 // reaches them in the last kick).
@@ -287,12 +295,15 @@ template <class Vectors>
 bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
   const std::size_t n = vectors.size() * doubles_per_entry;
   const auto* data = reinterpret_cast<const double*>(vectors.data());
-  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+  constexpr std::size_t lanes = 16;
+  double partial[lanes] = {};
   std::size_t k = 0;
-  for (; k + 4 <= n; k += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane) partial[lane] += data[k + lane] - data[k + lane];
+  for (; k + lanes <= n; k += lanes)
+    for (std::size_t lane = 0; lane < lanes; ++lane) partial[lane] += data[k + lane] - data[k + lane];
   for (; k < n; ++k) partial[0] += data[k] - data[k];
-  return !(partial[0] + partial[1] + partial[2] + partial[3] == 0.0);
+  double sum = 0.0;
+  for (const double p : partial) sum += p;
+  return !(sum == 0.0);
 }
 }  // namespace
 
@@ -363,11 +374,12 @@ void Engine::build_neighbours() {
     rebuild_sphere_arrays();
     update_spheres();
   }
-  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed).
-  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> carried;
-  carried.reserve(sphere_contact_count_);
+  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed), through
+  // an open-addressing table that keeps its memory from one rebuild to the next.
   for (std::size_t k = 0; k < pair_keys_.size(); ++k)
-    if (pair_touching_[k]) carried.emplace(pair_keys_[k], pair_history_[k]);
+    if (pair_touching_[k]) carried_pairs_.touch(pair_keys_[k]) = pair_history_[k];
+  carried_pairs_.end_pass();
+  const bool any_carried = carried_pairs_.size() > 0;
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
   const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
   pair_keys_.resize(pairs.size());
@@ -379,12 +391,13 @@ void Engine::build_neighbours() {
     const SphereId b = spheres_.id[pairs[k].second];
     pair_keys_[k] = a < b ? ContactKey{a, b} : ContactKey{b, a};
     contact_pairs_[k] = a < b ? pairs[k] : NeighbourList::Pair{pairs[k].second, pairs[k].first};
-    if (carried.empty()) continue;
-    if (const auto it = carried.find(pair_keys_[k]); it != carried.end()) {
-      pair_history_[k] = it->second;
+    if (!any_carried) continue;
+    if (const ContactHistory* carried = carried_pairs_.find(pair_keys_[k])) {
+      pair_history_[k] = *carried;
       pair_touching_[k] = 1;
     }
   }
+  carried_pairs_.end_pass();  // empty again, memory kept
   wall_candidates_.resize(walls_.size());
   wall_triangle_start_.resize(walls_.size());
   wall_triangles_.resize(walls_.size());

@@ -44,7 +44,7 @@ void Engine::compute_pair_forces(bool update_history) {
     const Eigen::Vector3d& xb = spheres_.position[b];
     const double sx = xa.x() - xb.x(), sy = xa.y() - xb.y(), sz = xa.z() - xb.z();
     const double distance_squared = sx * sx + sy * sy + sz * sz;
-    const double radius_sum = spheres_.radius[a] + spheres_.radius[b];
+    const double radius_sum = one_radius ? radius + radius : spheres_.radius[a] + spheres_.radius[b];
     block.values[detail::kSeparationX][count] = sx;
     block.values[detail::kSeparationY][count] = sy;
     block.values[detail::kSeparationZ][count] = sz;
@@ -79,8 +79,8 @@ void Engine::evaluate_pair_block(detail::PairBlock& block, const std::uint32_t* 
   for (std::size_t lane = 0; lane < count; ++lane) {
     const std::uint32_t k = lane_pair[lane];
     const auto [a, b] = contact_pairs_[k];
-    const std::uint32_t pa = spheres_.owner[a];
-    const std::uint32_t pb = spheres_.owner[b];
+    const std::uint32_t pa = centred ? a : spheres_.owner[a];  // one sphere per clump: same index
+    const std::uint32_t pb = centred ? b : spheres_.owner[b];
     if (!centred) {
       put(kOffsetAX, lane, spheres_.position[a] - particles_.position[pa]);
       put(kOffsetBX, lane, spheres_.position[a] - particles_.position[pb]);
@@ -116,8 +116,8 @@ void Engine::evaluate_pair_block(detail::PairBlock& block, const std::uint32_t* 
   for (std::size_t lane = 0; lane < count; ++lane) {
     const std::uint32_t k = lane_pair[lane];
     const auto [a, b] = contact_pairs_[k];
-    const std::uint32_t pa = spheres_.owner[a];
-    const std::uint32_t pb = spheres_.owner[b];
+    const std::uint32_t pa = centred ? a : spheres_.owner[a];
+    const std::uint32_t pb = centred ? b : spheres_.owner[b];
     const Eigen::Vector3d force = get(kForceX, lane);
     particles_.force[pa] += force;
     particles_.force[pb] -= force;

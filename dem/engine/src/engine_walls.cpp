@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "clumpflow/dem/engine.hpp"
+#include "hertz_mindlin_inline.hpp"
 
 namespace clumpflow::dem {
 
@@ -103,6 +104,15 @@ void Engine::apply_wall_contact(std::uint32_t s, std::size_t w, const Eigen::Vec
       pose.moving ? Eigen::Vector3d(particles_.angular_velocity[p] - pose.angular_velocity) : particles_.angular_velocity[p];
 
   ContactHistory& history = wall_history_.touch(key, carried);
+  if (settings_.contact.rolling == RollingModel::none) {  // the factored law, as for sphere pairs
+    const Eigen::Vector3d force = detail::hertz_mindlin_factored(
+        template_walls_[particles_.template_index[p] * walls_.size() + w], normal, overlap, radius,
+        contact.relative_velocity, settings_.time_step, update_history, settings_.contact.limit_normal_force,
+        history.tangential_displacement, elastic_energy_);
+    particles_.force[p] += force;
+    particles_.torque[p] += arm.cross(force);
+    return;
+  }
   const ContactForces f = hertz_mindlin(contact, materials_.pair(t.material, walls_[w].material), settings_.contact,
                                         settings_.time_step, update_history, history);
   particles_.force[p] += f.force;

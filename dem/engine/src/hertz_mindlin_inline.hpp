@@ -7,8 +7,6 @@
 
 namespace clumpflow::dem::detail {
 
-
-
 // LIGGGHTS normal_model_hertz.h: sqrt(5/6).
 inline constexpr double kSqrtFiveSixths = 0.91287092917527685576;
 
@@ -23,6 +21,43 @@ inline Eigen::Vector3d rotate_into_tangent_plane(const Eigen::Vector3d& stored, 
   return projected * std::sqrt(length_squared / projected_squared);  // length kept
 }
 
+/// The law without rolling resistance from the factors that do not depend on the contact (Engine's
+/// TemplatePairConstants: μ, 4/3 E*, 8 G*, −2√(5/6) β √(2E* m*), −2√(5/6) β √(8G* m*)): k_n = 4/3 E* √(R*δ),
+/// k_t = 8 G* √(R*δ), γ = [factor] (R*δ)^(1/4). Returns the force on the first body; advances `spring` when
+/// update_history; adds the normal-spring energy. Same operations as the pair block kernel (pair_block.cpp).
+template <class Factors>
+inline Eigen::Vector3d hertz_mindlin_factored(const Factors& factors, const Eigen::Vector3d& n, double overlap,
+                                              double effective_radius, const Eigen::Vector3d& velocity, double dt,
+                                              bool update_history, bool limit_normal_force, Eigen::Vector3d& spring,
+                                              double& elastic_energy) {
+  const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
+  const double quarter_power = std::sqrt(sqrt_radius_overlap);  // (R*δ)^(1/4)
+  const double normal_velocity = velocity.dot(n);
+  const double elastic_force = factors.normal_stiffness * sqrt_radius_overlap * overlap;
+  double normal_force = elastic_force - factors.normal_damping * quarter_power * normal_velocity;  // k_n δ − γ_n v_n
+  if (limit_normal_force && normal_force < 0.0) normal_force = 0.0;
+  elastic_energy += 0.4 * elastic_force * overlap;  // (8/15) E* √R* δ^(5/2)
+  const Eigen::Vector3d tangential_velocity = velocity - normal_velocity * n;
+  Eigen::Vector3d xi = spring;
+  if (update_history) xi = rotate_into_tangent_plane(xi, n) + dt * tangential_velocity;
+  const double tangential_stiffness = factors.tangential_stiffness * sqrt_radius_overlap;
+  const double friction_limit = factors.friction * std::abs(normal_force);
+  const Eigen::Vector3d elastic_tangential = (-tangential_stiffness) * xi;
+  const double spring_force_squared = elastic_tangential.squaredNorm();
+  Eigen::Vector3d tangential_force;
+  if (friction_limit <= 0.0) {
+    tangential_force.setZero();
+    xi.setZero();
+  } else if (spring_force_squared > friction_limit * friction_limit) {  // Coulomb: cut to μ|F_n|, no dashpot
+    const double cut = friction_limit / std::sqrt(spring_force_squared);
+    tangential_force = cut * elastic_tangential;
+    xi = cut * xi;
+  } else {
+    tangential_force = elastic_tangential - (factors.tangential_damping * quarter_power) * tangential_velocity;
+  }
+  if (update_history) spring = xi;
+  return normal_force * n + tangential_force;
+}
 
 inline ContactForces hertz_mindlin_inline(const ContactKinematics& contact, const PairCoefficients& pair,
                             const ContactSettings& settings, double dt, bool update_history,

@@ -76,6 +76,7 @@ void NeighbourList::build(std::span<const Eigen::Vector3d> positions, std::span<
   }
 
   for (std::size_t a = 0; a < n; ++a) {
+    const std::size_t row_start = pairs_.size();
     const std::int64_t cx = cell_coordinate(positions[a], 0);
     const std::int64_t cy = cell_coordinate(positions[a], 1);
     const std::int64_t cz = cell_coordinate(positions[a], 2);
@@ -93,10 +94,11 @@ void NeighbourList::build(std::span<const Eigen::Vector3d> positions, std::span<
         }
       }
     }
+    // Canonical order: forces are summed in list order, so sorting makes them independent of the cell grid and of
+    // when the list was built (a restart that rebuilds the list continues bit for bit; docs/dem.md sec. 5). Rows
+    // come in order of a, so sorting each row's few partners by b sorts the list by (first, second).
+    std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(row_start), pairs_.end());
   }
-  // Canonical order: forces are summed in list order, so sorting makes them independent of the cell grid and of
-  // when the list was built (a restart that rebuilds the list continues bit for bit; docs/dem.md sec. 5).
-  std::sort(pairs_.begin(), pairs_.end());
 }
 
 bool NeighbourList::needs_rebuild(std::span<const Eigen::Vector3d> positions) const {

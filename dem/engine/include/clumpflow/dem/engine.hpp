@@ -196,6 +196,7 @@ class Engine {
     double tangential_damping = 0.0;    // −2√(5/6) β √(8 G* m*), 0 without tangential damping
   };
   std::vector<TemplatePairConstants> template_pairs_;  // templates² entries
+  std::vector<TemplatePairConstants> template_walls_;  // templates × walls entries (m* = clump mass)
   bool template_pairs_uniform_ = true;                 // all entries equal (one template, or alike ones)
   double common_sphere_radius_ = 0.0;                  // the radius of every sphere when all have one, else 0
   bool all_centred_spheres_ = false;                   // every template one sphere at its centre of mass
@@ -209,6 +210,7 @@ class Engine {
   std::vector<double> template_inverse_inertia_;  // 1/I_1, used when isotropic
   std::vector<std::uint32_t> isotropic_scratch_;  // drift: the isotropic particles of this step
   ContactHistoryStore wall_history_;
+  ContactHistoryStore carried_pairs_;  // build_neighbours: the touching pairs on their way to the new list
   double elastic_energy_ = 0.0;
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
