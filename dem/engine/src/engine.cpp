@@ -186,17 +186,17 @@ const NeighbourList& Engine::neighbour_list() const {
 void Engine::step() {
   prepare();
   const double h = settings_.time_step;
-  kick(0.5 * h);
-  drift(h);
-  check_finite(step_count_ + 1, true);  // before a non-finite position reaches the neighbour search
+  kick(0.5 * h);  // its screen is not needed: this state was screened at the end of the last step
+  const bool drift_finite = drift(h);
+  check_finite(step_count_ + 1, true, drift_finite);  // before a non-finite position reaches the neighbour search
   update_spheres();
   force_time_ = time_ + h;
   update_neighbours();
   compute_forces(true);
-  kick(0.5 * h);
+  const bool kick_finite = kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite(step_count_, false);
+  check_finite(step_count_, false, kick_finite);
 }
 
 void Engine::run(std::uint64_t steps) {
@@ -205,7 +205,9 @@ void Engine::run(std::uint64_t steps) {
 
 // Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002,
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
-void Engine::kick(double half_step) {
+// Returns the NaN screen of what it read and wrote (v, L, F, τ; see check_finite): false if one is not finite.
+bool Engine::kick(double half_step) {
+  Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
     const ClumpTemplate& t = templates_[k];
@@ -217,18 +219,27 @@ void Engine::kick(double half_step) {
       particles_.angular_velocity[p] =
           angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
     }
+    const Eigen::Vector3d& v = particles_.velocity[p];
+    const Eigen::Vector3d& l = particles_.angular_momentum[p];
+    const Eigen::Vector3d& f = particles_.force[p];
+    const Eigen::Vector3d& tau = particles_.torque[p];
+    screen += ((v - v) + (l - l)) + ((f - f) + (tau - tau));
   }
+  return screen.x() + screen.y() + screen.z() == 0.0;
 }
 
 // x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
 // An isotropic body (a sphere) turns about its fixed L at the constant rate ω = L/I: the exact free rotation,
 // which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation. Those bodies are
 // turned several at a time (isotropic_rotation.hpp).
-void Engine::drift(double step) {
+// Returns the NaN screen of the new positions (check_finite).
+bool Engine::drift(double step) {
   isotropic_scratch_.clear();
+  Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
-    particles_.position[p] += step * particles_.velocity[p];
+    const Eigen::Vector3d& x = particles_.position[p] += step * particles_.velocity[p];
+    screen += x - x;
     if (template_is_isotropic_[k]) {
       isotropic_scratch_.push_back(static_cast<std::uint32_t>(p));
       continue;
@@ -239,6 +250,7 @@ void Engine::drift(double step) {
         angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
   }
   detail::turn_isotropic(particles_.orientation, particles_.angular_velocity, isotropic_scratch_, step);
+  return screen.x() + screen.y() + screen.z() == 0.0;
 }
 
 // x_s = x + R(q) s_body for every sphere (spheres are stored particle by particle, in template order).
@@ -279,17 +291,17 @@ void Engine::compute_forces(bool update_history) {
                           std::span<const std::uint32_t>(wall_triangles_[w]).subspan(start[k], start[k + 1] - start[k]),
                           update_history);
     } else {
-      for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+      for (std::size_t k = 0; k < wall_candidates_[w].size(); ++k) add_wall_contact(k, w, update_history);
     }
   }
   wall_history_.end_pass();
 }
 
 // Fast screen first: x − x is exactly 0 for a finite x and NaN for ±inf or NaN, so a sum of them over the raw
-// state (sixteen independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
-// the culprit searched for. After the drift the positions and orientations are screened (before the neighbour
-// search sees them), at the end of the step the velocities and angular momenta (a non-finite force or torque
-// reaches them in the last kick).
+// state is 0 exactly when everything is finite; only then is the culprit searched for. After the drift the
+// positions (summed by drift() as it writes them) and orientations (sixteen independent partial sums, for
+// throughput) are screened, before the neighbour search sees them; at the end of the step the velocities,
+// angular momenta, forces and torques, summed by the last kick as it reads and writes them.
 namespace {
 template <class Vectors>
 bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
@@ -307,12 +319,9 @@ bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
 }
 }  // namespace
 
-void Engine::check_finite(std::uint64_t step, bool after_drift) const {
-  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
-  const bool suspect = after_drift
-                           ? any_non_finite(particles_.position, 3) || any_non_finite(particles_.orientation, 4)
-                           : any_non_finite(particles_.velocity, 3) || any_non_finite(particles_.angular_momentum, 3) ||
-                                 any_non_finite(particles_.force, 3) || any_non_finite(particles_.torque, 3);
+void Engine::check_finite(std::uint64_t step, bool after_drift, bool screened_finite) const {
+  static_assert(sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
+  const bool suspect = !screened_finite || (after_drift && any_non_finite(particles_.orientation, 4));
   if (!suspect) return;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
@@ -398,10 +407,7 @@ void Engine::build_neighbours() {
     }
   }
   carried_pairs_.end_pass();  // empty again, memory kept
-  wall_candidates_.resize(walls_.size());
-  wall_triangle_start_.resize(walls_.size());
-  wall_triangles_.resize(walls_.size());
-  wall_candidates_time_.resize(walls_.size());
+  resize_wall_lists();
   for (std::size_t w = 0; w < walls_.size(); ++w) build_wall_candidates(w);
 }
 

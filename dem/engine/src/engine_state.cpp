@@ -1,5 +1,6 @@
 // Engine::export_state / restore_state: checkpoints and bit-for-bit restarts (engine_state.hpp).
 #include <algorithm>
+#include <variant>
 #include <fmt/format.h>
 
 #include "clumpflow/core/input_error.hpp"
@@ -20,7 +21,14 @@ EngineState Engine::export_state() const {
     if (pair_touching_[k]) state.sphere_contacts.emplace_back(pair_keys_[k], pair_history_[k]);
   std::sort(state.sphere_contacts.begin(), state.sphere_contacts.end(),
             [](const auto& a, const auto& b) { return contact_key_less(a.first, b.first); });
+  // Wall contacts: the mesh walls' store and the touching plane/cylinder/cone candidates, sorted by key.
   state.wall_contacts = wall_history_.sorted_entries();
+  for (std::size_t w = 0; w < wall_candidate_ids_.size(); ++w)
+    for (std::size_t k = 0; k < wall_candidate_ids_[w].size(); ++k)
+      if (wall_candidate_touching_[w][k])
+        state.wall_contacts.emplace_back(wall_contact_key(wall_candidate_ids_[w][k], w), wall_candidate_history_[w][k]);
+  std::sort(state.wall_contacts.begin(), state.wall_contacts.end(),
+            [](const auto& a, const auto& b) { return contact_key_less(a.first, b.first); });
   return state;
 }
 
@@ -58,7 +66,28 @@ void Engine::restore_state(const EngineState& state) {
   }
   pair_touching_.assign(pair_keys_.size(), 1);
   sphere_contact_count_ = pair_keys_.size();
-  wall_history_.restore(state.wall_contacts);
+  // Wall contacts: a mesh wall's into the store's last pass; the others become touching entries of the old
+  // candidate lists, which build_neighbours carries by key, as the pairs.
+  std::vector<ContactHistoryStore::Entry> mesh_contacts;
+  resize_wall_lists();
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    wall_candidate_ids_[w].clear();
+    wall_candidate_history_[w].clear();
+    wall_candidate_touching_[w].clear();
+  }
+  for (const auto& [key, history] : state.wall_contacts) {
+    const std::uint64_t w = key.second & (kMaxWalls - 1);
+    if (w >= walls_.size())
+      throw_input_error(source, "wall contacts", fmt::format("wall {}", w), fmt::format("a wall id below {}", walls_.size()));
+    if (std::holds_alternative<MeshWall>(walls_[w].shape)) {
+      mesh_contacts.emplace_back(key, history);
+      continue;
+    }
+    wall_candidate_ids_[w].push_back(key.first);
+    wall_candidate_history_[w].push_back(history);
+    wall_candidate_touching_[w].push_back(1);
+  }
+  wall_history_.restore(mesh_contacts);
   // Sphere arrays and lists from the restored state; the forces are the restored ones (no force pass here).
   rebuild_sphere_arrays();
   update_spheres();

@@ -9,16 +9,42 @@
 
 namespace clumpflow::dem {
 
+void Engine::resize_wall_lists() {
+  const std::size_t n = walls_.size();
+  wall_candidates_.resize(n);
+  wall_triangle_start_.resize(n);
+  wall_triangles_.resize(n);
+  wall_candidates_time_.resize(n);
+  wall_candidate_ids_.resize(n);
+  wall_candidate_history_.resize(n);
+  wall_candidate_touching_.resize(n);
+}
+
 // Candidates: spheres within r + skin of the wall (for a mesh, with their triangles within r + skin), at
 // the wall's pose of the current force pass. Complete while spheres and wall each move less than skin/2.
+// A plane, cylinder or cone has one contact per candidate: its history sits beside the candidate and moves
+// to the new list by its key (sphere id, wall id), as the sphere pairs' do; a mesh's stay in wall_history_.
 void Engine::build_wall_candidates(std::size_t w) {
   const Wall& wall = walls_[w];
   const WallPose pose = wall_pose(wall.motion, force_time_);
   const double skin = neighbours_->skin();
   std::vector<std::uint32_t>& candidates = wall_candidates_[w];
+  std::vector<SphereId>& ids = wall_candidate_ids_[w];
+  std::vector<ContactHistory>& histories = wall_candidate_history_[w];
+  std::vector<std::uint8_t>& touching = wall_candidate_touching_[w];
+  bool any_carried = false;
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    if (!touching[k]) continue;
+    carried_pairs_.touch(wall_contact_key(ids[k], w)) = histories[k];
+    any_carried = true;
+  }
+  carried_pairs_.end_pass();
   candidates.clear();
   wall_candidates_time_[w] = force_time_;
   if (const auto* mesh = std::get_if<MeshWall>(&wall.shape)) {
+    ids.clear();
+    histories.clear();
+    touching.clear();
     std::vector<std::uint32_t>& start = wall_triangle_start_[w];
     std::vector<std::uint32_t>& triangles = wall_triangles_[w];
     start.assign(1, 0);
@@ -44,6 +70,18 @@ void Engine::build_wall_candidates(std::size_t w) {
     if (proximity.applicable && proximity.distance < spheres_.radius[s] + skin)
       candidates.push_back(static_cast<std::uint32_t>(s));
   }
+  ids.resize(candidates.size());
+  histories.assign(candidates.size(), ContactHistory{});
+  touching.assign(candidates.size(), 0);
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    ids[k] = spheres_.id[candidates[k]];
+    if (!any_carried) continue;
+    if (const ContactHistory* carried = carried_pairs_.find(wall_contact_key(ids[k], w))) {
+      histories[k] = *carried;
+      touching[k] = 1;
+    }
+  }
+  carried_pairs_.end_pass();  // empty again, memory kept
 }
 
 void Engine::update_wall_candidates() {
@@ -52,13 +90,22 @@ void Engine::update_wall_candidates() {
     if (wall_displacement_bound(walls_[w], force_time_ - wall_candidates_time_[w]) > half_skin) build_wall_candidates(w);
 }
 
-void Engine::add_wall_contact(std::uint32_t s, std::size_t w, bool update_history) {
+void Engine::add_wall_contact(std::size_t candidate, std::size_t w, bool update_history) {
+  const std::uint32_t s = wall_candidates_[w][candidate];
   const WallPose& pose = wall_poses_[w];
   const WallProximity proximity = wall_proximity(walls_[w].shape, pose.to_reference(spheres_.position[s]));
   const double radius = spheres_.radius[s];
-  if (!proximity.applicable || proximity.distance >= radius) return;
+  std::uint8_t& touching = wall_candidate_touching_[w][candidate];
+  if (!proximity.applicable || proximity.distance >= radius) {
+    if (touching) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
+      wall_candidate_history_[w][candidate] = ContactHistory{};
+      touching = 0;
+    }
+    return;
+  }
+  touching = 1;
   apply_wall_contact(s, w, pose.direction_to_world(proximity.normal), radius - proximity.distance,
-                     wall_contact_key(spheres_.id[s], w), nullptr, update_history);
+                     wall_candidate_history_[w][candidate], update_history);
 }
 
 // One contact per touching region (mesh_wall.hpp). The history is stored under the region's closest
@@ -78,15 +125,15 @@ void Engine::add_mesh_contacts(std::uint32_t s, std::size_t w, std::span<const s
       for (std::uint32_t k = 0; k < region.member_count && carried == nullptr; ++k)
         carried = wall_history_.find(mesh_contact_key(sphere, w, mesh_scratch_.members[region.first_member + k]));
     }
-    apply_wall_contact(s, w, pose.direction_to_world(region.normal), radius - region.distance, key, carried,
-                       update_history);
+    apply_wall_contact(s, w, pose.direction_to_world(region.normal), radius - region.distance,
+                       wall_history_.touch(key, carried), update_history);
   }
 }
 
 // A wall is a body of infinite mass and radius (R* = r, m* = clump mass) moving rigidly with its pose:
 // the relative velocity at the contact point subtracts the wall's surface velocity there.
 void Engine::apply_wall_contact(std::uint32_t s, std::size_t w, const Eigen::Vector3d& normal, double overlap,
-                                const ContactKey& key, const ContactHistory* carried, bool update_history) {
+                                ContactHistory& history, bool update_history) {
   const double radius = spheres_.radius[s];
   const std::uint32_t p = spheres_.owner[s];
   const ClumpTemplate& t = templates_[particles_.template_index[p]];
@@ -103,7 +150,6 @@ void Engine::apply_wall_contact(std::uint32_t s, std::size_t w, const Eigen::Vec
   contact.relative_angular_velocity =
       pose.moving ? Eigen::Vector3d(particles_.angular_velocity[p] - pose.angular_velocity) : particles_.angular_velocity[p];
 
-  ContactHistory& history = wall_history_.touch(key, carried);
   if (settings_.contact.rolling == RollingModel::none) {  // the factored law, as for sphere pairs
     const Eigen::Vector3d force = detail::hertz_mindlin_factored(
         template_walls_[particles_.template_index[p] * walls_.size() + w], normal, overlap, radius,
@@ -119,5 +165,26 @@ void Engine::apply_wall_contact(std::uint32_t s, std::size_t w, const Eigen::Vec
   particles_.torque[p] += arm.cross(f.force) + f.rolling_torque;
   elastic_energy_ += f.elastic_energy;
 }
+
+// Touching plane/cylinder/cone contacts beside the candidate lists plus the mesh contacts of the store.
+std::size_t Engine::wall_contact_count() const {
+  std::size_t count = wall_history_.size();
+  for (const std::vector<std::uint8_t>& touching : wall_candidate_touching_)
+    count += static_cast<std::size_t>(std::count(touching.begin(), touching.end(), std::uint8_t{1}));
+  return count;
+}
+
+const ContactHistory* Engine::find_wall_contact(const ContactKey& key) const {
+  const std::uint64_t w = key.second & (kMaxWalls - 1);
+  if (w >= walls_.size()) return nullptr;
+  if (std::holds_alternative<MeshWall>(walls_[w].shape)) return wall_history_.find(key);
+  if (key.second != w || w >= wall_candidate_ids_.size()) return nullptr;
+  const std::vector<SphereId>& ids = wall_candidate_ids_[w];
+  for (std::size_t k = 0; k < ids.size(); ++k)
+    if (ids[k] == key.first && wall_candidate_touching_[w][k]) return &wall_candidate_history_[w][k];
+  return nullptr;
+}
+
+const ContactHistory* Engine::WallContacts::find(const ContactKey& key) const { return engine->find_wall_contact(key); }
 
 }  // namespace clumpflow::dem

@@ -59,8 +59,8 @@ void turn_isotropic(std::span<Eigen::Quaterniond> orientation, std::span<const E
     const Lanes x = cos_half * qx + ax * qw + ay * qz - az * qy;
     const Lanes y = cos_half * qy + ay * qw + az * qx - ax * qz;
     const Lanes z = cos_half * qz + az * qw + ax * qy - ay * qx;
-    const Lanes norm = stdx::sqrt(w * w + x * x + y * y + z * z);
-    const Lanes nw = w / norm, nx = x / norm, ny = y / norm, nz = z / norm;
+    const Lanes inverse_norm = 1.0 / stdx::sqrt(w * w + x * x + y * y + z * z);  // one division for four
+    const Lanes nw = w * inverse_norm, nx = x * inverse_norm, ny = y * inverse_norm, nz = z * inverse_norm;
     for (std::size_t lane = 0; lane < width; ++lane)
       orientation[index[lane]] = Eigen::Quaterniond(nw[lane], nx[lane], ny[lane], nz[lane]);
   }

@@ -125,10 +125,19 @@ class Engine {
   [[nodiscard]] Eigen::Vector3d angular_momentum() const;
   /// Touching sphere–sphere and sphere–wall contacts of the last force pass.
   [[nodiscard]] std::size_t sphere_contact_count() const { return sphere_contact_count_; }
-  [[nodiscard]] std::size_t wall_contact_count() const { return wall_history_.size(); }
+  [[nodiscard]] std::size_t wall_contact_count() const;
   /// History of the touching sphere pair `key` (smaller sphere id first) of the last force pass, or nullptr.
   [[nodiscard]] const ContactHistory* find_sphere_contact(const ContactKey& key) const;
-  [[nodiscard]] const ContactHistoryStore& wall_contacts() const { return wall_history_; }
+  /// History of the touching wall contact `key` (wall_contact_key, mesh_contact_key) of the last force pass, or
+  /// nullptr; valid until the next step.
+  [[nodiscard]] const ContactHistory* find_wall_contact(const ContactKey& key) const;
+  /// The wall contacts of the last force pass, looked up by key (wall_contacts().find(key)).
+  struct WallContacts {
+    const Engine* engine = nullptr;
+    [[nodiscard]] const ContactHistory* find(const ContactKey& key) const;
+    [[nodiscard]] std::size_t size() const { return engine->wall_contact_count(); }
+  };
+  [[nodiscard]] WallContacts wall_contacts() const { return WallContacts{this}; }
 
   /// Time-step report against the templates and walls present, at impact velocity v (m/s).
   [[nodiscard]] TimeStepReport time_step_report(double impact_velocity) const;
@@ -141,12 +150,12 @@ class Engine {
 
  private:
   // Stages of step(), in order.
-  void kick(double half_step);
-  void drift(double step);
+  bool kick(double half_step);
+  bool drift(double step);
   void update_spheres();
   void update_neighbours();
   void compute_forces(bool update_history);
-  void check_finite(std::uint64_t step, bool after_drift) const;
+  void check_finite(std::uint64_t step, bool after_drift, bool screened_finite) const;
   void sort_particles_spatially();
   void rebuild_template_pairs();
 
@@ -158,11 +167,12 @@ class Engine {
   void add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history);
   void build_wall_candidates(std::size_t wall);
   void update_wall_candidates();
-  void add_wall_contact(std::uint32_t sphere, std::size_t wall, bool update_history);
+  void resize_wall_lists();
+  void add_wall_contact(std::size_t candidate, std::size_t wall, bool update_history);
   void add_mesh_contacts(std::uint32_t sphere, std::size_t wall, std::span<const std::uint32_t> triangles,
                          bool update_history);
   void apply_wall_contact(std::uint32_t sphere, std::size_t wall, const Eigen::Vector3d& normal, double overlap,
-                          const ContactKey& key, const ContactHistory* carried, bool update_history);
+                          ContactHistory& history, bool update_history);
 
   MaterialTable materials_;
   EngineSettings settings_;
@@ -177,6 +187,11 @@ class Engine {
   std::vector<std::vector<std::uint32_t>> wall_triangle_start_;
   std::vector<std::vector<std::uint32_t>> wall_triangles_;
   std::vector<double> wall_candidates_time_;  // s, when each wall's candidates were built
+  // Plane, cylinder and cone walls: per candidate its sphere id, history and whether it touched in the last pass
+  // (one contact per candidate; carried to a rebuilt list by key). Mesh walls keep theirs in wall_history_.
+  std::vector<std::vector<SphereId>> wall_candidate_ids_;
+  std::vector<std::vector<ContactHistory>> wall_candidate_history_;
+  std::vector<std::vector<std::uint8_t>> wall_candidate_touching_;
   std::vector<WallPose> wall_poses_;          // at the time of the current force pass
   double force_time_ = 0.0;                   // s, the time the current force pass evaluates
   MeshContactScratch mesh_scratch_;
@@ -209,8 +224,8 @@ class Engine {
   std::vector<double> template_inverse_mass_;     // 1/M, 1/kg
   std::vector<double> template_inverse_inertia_;  // 1/I_1, used when isotropic
   std::vector<std::uint32_t> isotropic_scratch_;  // drift: the isotropic particles of this step
-  ContactHistoryStore wall_history_;
-  ContactHistoryStore carried_pairs_;  // build_neighbours: the touching pairs on their way to the new list
+  ContactHistoryStore wall_history_;  // mesh walls (keys carry the triangle)
+  ContactHistoryStore carried_pairs_;  // list rebuilds: touching pairs and wall contacts on their way to the new list
   double elastic_energy_ = 0.0;
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
