@@ -11,12 +11,13 @@ endif()
 
 option(CLUMPFLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CLUMPFLOW_UNIT_TESTS_ONLY "Build only the libraries and unit tests (sanitizer build)" OFF)
-# Instruction set for every target, e.g. x86-64-v3 (AVX2, FMA) or x86-64-v4 (AVX-512): wider SIMD in the DEM pair
+# Instruction set for every target, e.g. x86-64-v3 (AVX2) or x86-64-v4 (AVX-512): wider SIMD in the DEM pair
 # kernel (docs/benchmarks.md). Empty (the default) keeps the compiler's portable x86-64 baseline; a build with it
-# set runs only on CPUs that have that level (check /proc/cpuinfo flags).
+# set runs only on CPUs that have that level (check /proc/cpuinfo flags). No fused multiply-add contraction, so
+# the wider build rounds as the portable one does (the DEM kernels give the same numbers lane by lane).
 set(CLUMPFLOW_ARCH "" CACHE STRING "-march value for all targets (empty: portable default)")
 if(CLUMPFLOW_ARCH)
-  add_compile_options(-march=${CLUMPFLOW_ARCH})
+  add_compile_options(-march=${CLUMPFLOW_ARCH} -ffp-contract=off)
 endif()
 
 include(cmake/ClumpflowWarnings.cmake)

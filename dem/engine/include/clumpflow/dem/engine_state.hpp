@@ -9,9 +9,9 @@
 /// Not held: the Verlet list and the wall candidate lists. They are rebuilt on restore; the results do not
 /// depend on when they were built, because pairs are summed in sorted order (neighbour_list.hpp), wall
 /// candidates in sphere order and a mesh candidate's triangles in triangle order, and both lists contain every
-/// touching contact while valid. The sphere-pair histories live beside the pair list (Engine) and the wall
-/// histories in an open-addressing store; both are exported as (key, history) entries sorted by key and
-/// restored into those homes. Bit for bit only with EngineSettings::spatial_sorting off (the default): that
+/// touching contact while valid. The sphere-pair histories live beside the pair list (Engine), plane/cylinder/
+/// cone wall histories beside the wall candidate lists and mesh-wall histories in an open-addressing store; all
+/// are exported as (key, history) entries sorted by key and restored into those homes. Bit for bit only with EngineSettings::spatial_sorting off (the default): that
 /// reorders particle indices at each rebuild, and rebuilds fall at other times after a restart.
 #include <cstdint>
 #include <vector>
