@@ -6,11 +6,11 @@
 #include <fmt/format.h>
 #include <limits>
 #include <stdexcept>
-#include <unordered_map>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/rigid_body.hpp"
 #include "hertz_mindlin_inline.hpp"
+#include "isotropic_rotation.hpp"
 
 namespace clumpflow::dem {
 namespace {
@@ -61,6 +61,7 @@ std::size_t Engine::add_wall(Wall wall) {
     throw_input_error(fmt::format("wall '{}'", wall.name), "material", fmt::format("{}", wall.material),
                       fmt::format("a material index below {}", materials_.size()));
   walls_.push_back(std::move(wall));
+  rebuild_template_pairs();
   prepared_ = false;
   return walls_.size() - 1;
 }
@@ -123,26 +124,49 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
 }
 
-// Per template pair: m* of the two clumps and the factors of the Hertz–Mindlin law that do not depend on the
-// contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
+// Per template pair (and per template and wall, with m* = M): m* and the factors of the Hertz–Mindlin law that
+// do not depend on the contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
 // γ_n = −2√(5/6) β √(S_n m*) = [−2√(5/6) β √(2 E* m*)] (R*δ)^(1/4), γ_t = [−2√(5/6) β √(8 G* m*)] (R*δ)^(1/4).
 void Engine::rebuild_template_pairs() {
+  const auto factors = [&](std::size_t material_a, std::size_t material_b, double mass) {
+    const PairCoefficients& pair = materials_.pair(material_a, material_b);
+    TemplatePairConstants c;
+    c.friction = pair.friction;
+    c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
+    c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
+    c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
+    c.tangential_damping = settings_.contact.tangential_damping
+                               ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
+                               : 0.0;
+    c.effective_mass = mass;
+    return c;
+  };
   const std::size_t n = templates_.size();
   template_pairs_.assign(n * n, TemplatePairConstants{});
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = 0; b < n; ++b) {
-      const PairCoefficients& pair = materials_.pair(templates_[a].material, templates_[b].material);
-      const double mass = templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass);
-      TemplatePairConstants& c = template_pairs_[a * n + b];
-      c.friction = pair.friction;
-      c.normal_stiffness = 4.0 / 3.0 * pair.effective_youngs_modulus;
-      c.tangential_stiffness = 8.0 * pair.effective_shear_modulus;
-      c.normal_damping = -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(2.0 * pair.effective_youngs_modulus * mass);
-      c.tangential_damping = settings_.contact.tangential_damping
-                                 ? -2.0 * detail::kSqrtFiveSixths * pair.damping_beta * std::sqrt(8.0 * pair.effective_shear_modulus * mass)
-                                 : 0.0;
-      c.effective_mass = mass;
-    }
+  template_walls_.assign(n * walls_.size(), TemplatePairConstants{});
+  for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t b = 0; b < n; ++b)
+      template_pairs_[a * n + b] = factors(templates_[a].material, templates_[b].material,
+                                           templates_[a].mass * templates_[b].mass / (templates_[a].mass + templates_[b].mass));
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      template_walls_[a * walls_.size() + w] = factors(templates_[a].material, walls_[w].material, templates_[a].mass);
+  }
+  if (n == 0) return;
+  const auto same = [](const TemplatePairConstants& x, const TemplatePairConstants& y) {
+    return x.friction == y.friction && x.effective_mass == y.effective_mass && x.normal_stiffness == y.normal_stiffness &&
+           x.tangential_stiffness == y.tangential_stiffness && x.normal_damping == y.normal_damping &&
+           x.tangential_damping == y.tangential_damping;
+  };
+  template_pairs_uniform_ = std::all_of(template_pairs_.begin(), template_pairs_.end(),
+                                        [&](const TemplatePairConstants& c) { return same(c, template_pairs_[0]); });
+  // One sphere radius in every template: the pair kernel takes r and R* once instead of per contact.
+  const double radius = templates_.front().sphere_radii.front();
+  const bool one_radius = std::all_of(templates_.begin(), templates_.end(), [&](const ClumpTemplate& t) {
+    return std::all_of(t.sphere_radii.begin(), t.sphere_radii.end(), [&](double r) { return r == radius; });
+  });
+  common_sphere_radius_ = one_radius ? radius : 0.0;
+  all_centred_spheres_ = std::all_of(template_is_centred_sphere_.begin(), template_is_centred_sphere_.end(),
+                                     [](std::uint8_t centred) { return centred != 0; });
 }
 
 const ContactHistory* Engine::find_sphere_contact(const ContactKey& key) const {
@@ -162,17 +186,17 @@ const NeighbourList& Engine::neighbour_list() const {
 void Engine::step() {
   prepare();
   const double h = settings_.time_step;
-  kick(0.5 * h);
-  drift(h);
-  check_finite(step_count_ + 1, true);  // before a non-finite position reaches the neighbour search
+  kick(0.5 * h);  // its screen is not needed: this state was screened at the end of the last step
+  const bool drift_finite = drift(h);
+  check_finite(step_count_ + 1, true, drift_finite);  // before a non-finite position reaches the neighbour search
   update_spheres();
   force_time_ = time_ + h;
   update_neighbours();
   compute_forces(true);
-  kick(0.5 * h);
+  const bool kick_finite = kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite(step_count_, false);
+  check_finite(step_count_, false, kick_finite);
 }
 
 void Engine::run(std::uint64_t steps) {
@@ -181,7 +205,9 @@ void Engine::run(std::uint64_t steps) {
 
 // Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002,
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
-void Engine::kick(double half_step) {
+// Returns the NaN screen of what it read and wrote (v, L, F, τ; see check_finite): false if one is not finite.
+bool Engine::kick(double half_step) {
+  Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
     const ClumpTemplate& t = templates_[k];
@@ -193,41 +219,38 @@ void Engine::kick(double half_step) {
       particles_.angular_velocity[p] =
           angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
     }
+    const Eigen::Vector3d& v = particles_.velocity[p];
+    const Eigen::Vector3d& l = particles_.angular_momentum[p];
+    const Eigen::Vector3d& f = particles_.force[p];
+    const Eigen::Vector3d& tau = particles_.torque[p];
+    screen += ((v - v) + (l - l)) + ((f - f) + (tau - tau));
   }
+  return screen.x() + screen.y() + screen.z() == 0.0;
 }
 
 // x += h v; q advanced by the NO_SQUISH free rotation (rigid_body.hpp).
 // An isotropic body (a sphere) turns about its fixed L at the constant rate ω = L/I: the exact free rotation,
-// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation.
-void Engine::drift(double step) {
+// which NO_SQUISH approximates to O(h³) per step; its ω does not change with the orientation. Those bodies are
+// turned several at a time (isotropic_rotation.hpp).
+// Returns the NaN screen of the new positions (check_finite).
+bool Engine::drift(double step) {
+  isotropic_scratch_.clear();
+  Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
-    const ClumpTemplate& t = templates_[k];
-    particles_.position[p] += step * particles_.velocity[p];
+    const Eigen::Vector3d& x = particles_.position[p] += step * particles_.velocity[p];
+    screen += x - x;
     if (template_is_isotropic_[k]) {
-      const Eigen::Vector3d& omega = particles_.angular_velocity[p];
-      const double x2 = 0.25 * step * step * omega.squaredNorm();  // (θ/2)², θ = |ω| h
-      if (x2 == 0.0) continue;
-      // turn = (cos(θ/2), sin(θ/2) ω/|ω|) = (cos x, (h/2) ω sin(x)/x): Taylor series in x² while x < 0.01
-      // (truncation below 1e-22, i.e. exact in double precision), the library functions otherwise.
-      double cos_half = 0.0, sinc_half = 0.0;
-      if (x2 < 1e-4) {
-        cos_half = 1.0 - x2 * (0.5 - x2 * (1.0 / 24.0 - x2 * (1.0 / 720.0 - x2 / 40320.0)));
-        sinc_half = 1.0 - x2 * (1.0 / 6.0 - x2 * (1.0 / 120.0 - x2 / 5040.0));
-      } else {
-        const double x = std::sqrt(x2);
-        cos_half = std::cos(x);
-        sinc_half = std::sin(x) / x;
-      }
-      const Eigen::Vector3d axis_part = (0.5 * step * sinc_half) * omega;
-      const Eigen::Quaterniond turn(cos_half, axis_part.x(), axis_part.y(), axis_part.z());
-      particles_.orientation[p] = (turn * particles_.orientation[p]).normalized();
+      isotropic_scratch_.push_back(static_cast<std::uint32_t>(p));
       continue;
     }
+    const ClumpTemplate& t = templates_[k];
     no_squish_free_rotation(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia, step);
     particles_.angular_velocity[p] =
         angular_velocity_world(particles_.orientation[p], particles_.angular_momentum[p], t.principal_inertia);
   }
+  detail::turn_isotropic(particles_.orientation, particles_.angular_velocity, isotropic_scratch_, step);
+  return screen.x() + screen.y() + screen.z() == 0.0;
 }
 
 // x_s = x + R(q) s_body for every sphere (spheres are stored particle by particle, in template order).
@@ -257,8 +280,7 @@ void Engine::compute_forces(bool update_history) {
   }
   elastic_energy_ = 0.0;
   sphere_contact_count_ = 0;
-  for (std::size_t k = 0; k < contact_pairs_.size(); ++k)
-    add_sphere_contact(k, contact_pairs_[k].first, contact_pairs_[k].second, update_history);
+  compute_pair_forces(update_history);
   wall_poses_.resize(walls_.size());
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     wall_poses_[w] = wall_pose(walls_[w].motion, force_time_);
@@ -269,37 +291,37 @@ void Engine::compute_forces(bool update_history) {
                           std::span<const std::uint32_t>(wall_triangles_[w]).subspan(start[k], start[k + 1] - start[k]),
                           update_history);
     } else {
-      for (const std::uint32_t s : wall_candidates_[w]) add_wall_contact(s, w, update_history);
+      for (std::size_t k = 0; k < wall_candidates_[w].size(); ++k) add_wall_contact(k, w, update_history);
     }
   }
   wall_history_.end_pass();
 }
 
 // Fast screen first: x − x is exactly 0 for a finite x and NaN for ±inf or NaN, so a sum of them over the raw
-// state (four independent partial sums, for throughput) is 0 exactly when everything is finite; only then is
-// the culprit searched for. After the drift the positions and orientations are screened (before the neighbour
-// search sees them), at the end of the step the velocities and angular momenta (a non-finite force or torque
-// reaches them in the last kick).
+// state is 0 exactly when everything is finite; only then is the culprit searched for. After the drift the
+// positions (summed by drift() as it writes them) and orientations (sixteen independent partial sums, for
+// throughput) are screened, before the neighbour search sees them; at the end of the step the velocities,
+// angular momenta, forces and torques, summed by the last kick as it reads and writes them.
 namespace {
 template <class Vectors>
 bool any_non_finite(const Vectors& vectors, std::size_t doubles_per_entry) {
   const std::size_t n = vectors.size() * doubles_per_entry;
   const auto* data = reinterpret_cast<const double*>(vectors.data());
-  double partial[4] = {0.0, 0.0, 0.0, 0.0};
+  constexpr std::size_t lanes = 16;
+  double partial[lanes] = {};
   std::size_t k = 0;
-  for (; k + 4 <= n; k += 4)
-    for (std::size_t lane = 0; lane < 4; ++lane) partial[lane] += data[k + lane] - data[k + lane];
+  for (; k + lanes <= n; k += lanes)
+    for (std::size_t lane = 0; lane < lanes; ++lane) partial[lane] += data[k + lane] - data[k + lane];
   for (; k < n; ++k) partial[0] += data[k] - data[k];
-  return !(partial[0] + partial[1] + partial[2] + partial[3] == 0.0);
+  double sum = 0.0;
+  for (const double p : partial) sum += p;
+  return !(sum == 0.0);
 }
 }  // namespace
 
-void Engine::check_finite(std::uint64_t step, bool after_drift) const {
-  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double) && sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
-  const bool suspect = after_drift
-                           ? any_non_finite(particles_.position, 3) || any_non_finite(particles_.orientation, 4)
-                           : any_non_finite(particles_.velocity, 3) || any_non_finite(particles_.angular_momentum, 3) ||
-                                 any_non_finite(particles_.force, 3) || any_non_finite(particles_.torque, 3);
+void Engine::check_finite(std::uint64_t step, bool after_drift, bool screened_finite) const {
+  static_assert(sizeof(Eigen::Quaterniond) == 4 * sizeof(double));
+  const bool suspect = !screened_finite || (after_drift && any_non_finite(particles_.orientation, 4));
   if (!suspect) return;
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const char* what = nullptr;
@@ -361,11 +383,12 @@ void Engine::build_neighbours() {
     rebuild_sphere_arrays();
     update_spheres();
   }
-  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed).
-  std::unordered_map<ContactKey, ContactHistory, ContactKeyHash> carried;
-  carried.reserve(sphere_contact_count_);
+  // Carry the touching pairs' histories to the new list by their sphere-id keys (indices may have changed), through
+  // an open-addressing table that keeps its memory from one rebuild to the next.
   for (std::size_t k = 0; k < pair_keys_.size(); ++k)
-    if (pair_touching_[k]) carried.emplace(pair_keys_[k], pair_history_[k]);
+    if (pair_touching_[k]) carried_pairs_.touch(pair_keys_[k]) = pair_history_[k];
+  carried_pairs_.end_pass();
+  const bool any_carried = carried_pairs_.size() > 0;
   neighbours_->build(spheres_.position, spheres_.radius, spheres_.owner);
   const std::vector<NeighbourList::Pair>& pairs = neighbours_->pairs();
   pair_keys_.resize(pairs.size());
@@ -377,105 +400,15 @@ void Engine::build_neighbours() {
     const SphereId b = spheres_.id[pairs[k].second];
     pair_keys_[k] = a < b ? ContactKey{a, b} : ContactKey{b, a};
     contact_pairs_[k] = a < b ? pairs[k] : NeighbourList::Pair{pairs[k].second, pairs[k].first};
-    if (carried.empty()) continue;
-    if (const auto it = carried.find(pair_keys_[k]); it != carried.end()) {
-      pair_history_[k] = it->second;
+    if (!any_carried) continue;
+    if (const ContactHistory* carried = carried_pairs_.find(pair_keys_[k])) {
+      pair_history_[k] = *carried;
       pair_touching_[k] = 1;
     }
   }
-  wall_candidates_.resize(walls_.size());
-  wall_triangle_start_.resize(walls_.size());
-  wall_triangles_.resize(walls_.size());
-  wall_candidates_time_.resize(walls_.size());
+  carried_pairs_.end_pass();  // empty again, memory kept
+  resize_wall_lists();
   for (std::size_t w = 0; w < walls_.size(); ++w) build_wall_candidates(w);
-}
-
-// ---------------------------------------------------------------------------------------------------
-// Contacts. The normal n points from the second body to the first; the contact point is the middle of
-// the overlap, c = x_i − (r_i − δ/2) n; forces act at c, so a clump feels the torque (c − x_com) × F.
-
-void Engine::add_sphere_contact(std::size_t pair, std::uint32_t a, std::uint32_t b, bool update_history) {
-  // a, b come ordered by sphere id (build_neighbours): the history frame has the smaller id first.
-  const Eigen::Vector3d separation = spheres_.position[a] - spheres_.position[b];
-  const double radius_a = spheres_.radius[a];
-  const double radius_sum = radius_a + spheres_.radius[b];
-  const double distance_squared = separation.squaredNorm();
-  if (distance_squared >= radius_sum * radius_sum) {
-    if (pair_touching_[pair]) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)
-      pair_history_[pair] = ContactHistory{};
-      pair_touching_[pair] = 0;
-    }
-    return;
-  }
-  const double distance = std::sqrt(distance_squared);
-  const Eigen::Vector3d normal = distance > 0.0 ? Eigen::Vector3d(separation * (1.0 / distance)) : Eigen::Vector3d::UnitX();
-
-  const std::uint32_t pa = spheres_.owner[a];
-  const std::uint32_t pb = spheres_.owner[b];
-  const TemplatePairConstants& constants = template_pairs_[sphere_template_[a] * templates_.size() + sphere_template_[b]];
-  const double overlap = radius_sum - distance;
-  const double effective_radius = radius_a * spheres_.radius[b] / radius_sum;
-  const Eigen::Vector3d point = spheres_.position[a] - (radius_a - 0.5 * overlap) * normal;
-  const Eigen::Vector3d arm_a = point - particles_.position[pa];
-  const Eigen::Vector3d arm_b = point - particles_.position[pb];
-  const Eigen::Vector3d& omega_a = particles_.angular_velocity[pa];
-  const Eigen::Vector3d& omega_b = particles_.angular_velocity[pb];
-  const Eigen::Vector3d relative_velocity =
-      (particles_.velocity[pa] + omega_a.cross(arm_a)) - (particles_.velocity[pb] + omega_b.cross(arm_b));
-
-  ContactHistory& history = pair_history_[pair];
-  pair_touching_[pair] = 1;
-  ++sphere_contact_count_;
-  Eigen::Vector3d force;
-  Eigen::Vector3d rolling_torque = Eigen::Vector3d::Zero();
-  if (settings_.contact.rolling == RollingModel::none) {
-    // hertz_mindlin() without rolling resistance, with the per-template-pair factors (same law, same order of
-    // operations up to the factoring of the damping square roots).
-    const double sqrt_radius_overlap = std::sqrt(effective_radius * overlap);
-    const double quarter_power = std::sqrt(sqrt_radius_overlap);  // (R*δ)^(1/4)
-    const double normal_velocity = relative_velocity.dot(normal);
-    const double elastic_force = constants.normal_stiffness * sqrt_radius_overlap * overlap;
-    double normal_force = elastic_force - constants.normal_damping * quarter_power * normal_velocity;
-    if (settings_.contact.limit_normal_force && normal_force < 0.0) normal_force = 0.0;
-    elastic_energy_ += 0.4 * elastic_force * overlap;
-    const Eigen::Vector3d tangential_velocity = relative_velocity - normal_velocity * normal;
-    Eigen::Vector3d xi = history.tangential_displacement;
-    if (update_history) xi = detail::rotate_into_tangent_plane(xi, normal) + tangential_velocity * settings_.time_step;
-    const double tangential_stiffness = constants.tangential_stiffness * sqrt_radius_overlap;
-    const double friction_limit = constants.friction * std::abs(normal_force);
-    Eigen::Vector3d tangential_force = -tangential_stiffness * xi;
-    const double spring_force = tangential_force.norm();
-    if (friction_limit <= 0.0) {
-      tangential_force.setZero();
-      xi.setZero();
-    } else if (spring_force > friction_limit) {
-      tangential_force *= friction_limit / spring_force;
-      xi = -tangential_force / tangential_stiffness;
-    } else {
-      tangential_force -= (constants.tangential_damping * quarter_power) * tangential_velocity;
-    }
-    if (update_history) history.tangential_displacement = xi;
-    force = normal_force * normal + tangential_force;
-  } else {
-    ContactKinematics contact;
-    contact.normal = normal;
-    contact.overlap = overlap;
-    contact.effective_radius = effective_radius;
-    contact.effective_mass = constants.effective_mass;
-    contact.relative_velocity = relative_velocity;
-    contact.relative_angular_velocity = omega_a - omega_b;
-    const PairCoefficients& coefficients =
-        materials_.pair(templates_[sphere_template_[a]].material, templates_[sphere_template_[b]].material);
-    const ContactForces f = detail::hertz_mindlin_inline(contact, coefficients, settings_.contact,
-                                                         settings_.time_step, update_history, history);
-    force = f.force;
-    rolling_torque = f.rolling_torque;
-    elastic_energy_ += f.elastic_energy;
-  }
-  particles_.force[pa] += force;
-  particles_.force[pb] -= force;
-  particles_.torque[pa] += arm_a.cross(force) + rolling_torque;
-  particles_.torque[pb] -= arm_b.cross(force) + rolling_torque;
 }
 
 // Particles in the order of the cells (edge 2 × the largest bounding radius, z-major) their centres are in:
