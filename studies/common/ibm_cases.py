@@ -1,5 +1,5 @@
 """Shared pieces of the resolved-run studies: write a scene, run `clumpflow ibm` under mpiexec unless the case
-finished before (so a killed study resumes), and read its summary."""
+finished before (so a killed study resumes, a killed case from its checkpoint), and read its summary."""
 import argparse
 import json
 import os
@@ -34,7 +34,8 @@ def finished_summary(folder):
 
 
 def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_options=(), run=True):
-    """Runs one case into output/name (scene written to output/name.yaml) unless it finished; returns its summary or None."""
+    """Runs one case into output/name (scene written to output/name.yaml) unless it finished, resuming it from its
+    checkpoint if a run of it was killed (same number of ranks); returns its summary or None."""
     folder = os.path.join(output, name)
     summary = finished_summary(folder)
     if summary is None and run:
@@ -46,7 +47,10 @@ def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_opt
         if os.geteuid() == 0:
             command.append("--allow-run-as-root")
         command += [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
-        print("running", name, flush=True)
+        resuming = os.path.exists(os.path.join(folder, "checkpoint.h5"))  # a case killed part way continues from its checkpoint
+        if resuming:
+            command.append("--resume")
+        print("resuming" if resuming else "running", name, flush=True)
         subprocess.run(command, check=False)
         summary = finished_summary(folder)
     return summary
