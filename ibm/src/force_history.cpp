@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <string_view>
 
 namespace clumpflow::ibm {
 
@@ -10,13 +12,15 @@ namespace {
 constexpr const char* kHeader =
     "step,time,c_d,c_l_y,c_l_z,c_t_x,c_t_y,c_t_z,c_d_cv,c_l_y_cv,c_l_z_cv,max_marker_slip,poisson_iterations,velocity_iterations,step_seconds";
 
-/// The rows of an existing history up to `last_step` (those a resumed run keeps).
+/// The rows of an existing history up to `last_step` (those a resumed run keeps); stops at the first later row
+/// or at a row cut short by a kill (no line end, or fewer columns than the header).
 std::string kept_rows(const std::filesystem::path& path, long last_step) {
   std::ifstream in(path);
   std::string kept, line;
   std::getline(in, line);  // header
+  const auto columns = std::count(std::string_view(kHeader).begin(), std::string_view(kHeader).end(), ',');
   while (std::getline(in, line)) {
-    if (line.empty()) continue;
+    if (std::count(line.begin(), line.end(), ',') != columns || !in.good()) break;
     if (std::stol(line.substr(0, line.find(','))) > last_step) break;
     kept += line + "\n";
   }
