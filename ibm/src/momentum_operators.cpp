@@ -87,14 +87,13 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
         const double centre_high = 0.5 * (value(d, f) + value(d, shifted(f, d, 1)));
         const double centre_low = 0.5 * (value(d, shifted(f, d, -1)) + value(d, f));
         total += (centre_high * centre_high - centre_low * centre_low) / layout.centre_spacing(d, fd);
-        const double x_d = layout.face_position(d, fd);
+        const double w = upper_weight(layout, d, fd, layout.face_position(d, fd));  // the face between centres fd-1, fd
         for (int a = 0; a < 3; ++a) {
           if (a == d) continue;
           const PetscInt m = f[static_cast<std::size_t>(a)];
           // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
           auto flux = [&](PetscInt side) {
             const Index3 at_side = shifted(f, a, side - m);  // a-index = side, same d-index
-            const double w = upper_weight(layout, d, fd, x_d);
             const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
             double carried = 0.0;
             if (!layout.periodic(a) && (side == 0 || side == layout.cells(a))) {
