@@ -28,7 +28,7 @@ def scene_text(study, re, case, resolution):
     d = study["domains"][case["domain"]]
     return ("body:\n  sphere: {diameter: 1}\n"
             f"flow: {{reynolds: {re}}}\n"
-            + domain_block(d["upstream"], d["downstream"], d["lateral"], study["stretch_ratio"])
+            + domain_block(d["upstream"], d["downstream"], d["lateral"], d.get("stretch_ratio", study["stretch_ratio"]))
             + f"resolution: {resolution}\n"
             f"time: {{cfl: {study['cfl']}}}\n"
             + end_block(study["ends"][case["end"]]))
