@@ -4,7 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <petscsys.h>
 
+#include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include "clumpflow/geometry/clump.hpp"
 #include "clumpflow/ibm/aoa_table.hpp"
@@ -19,17 +21,31 @@ std::vector<double> read_values(const SceneNode& node, double low, double high) 
   return values;
 }
 
-/// The summary of a case that finished (converged or ran to max_time), or null.
-nlohmann::json finished_summary(const std::filesystem::path& folder) {
+/// The summary.json of a case folder, or null when there is none (or it cannot be read).
+nlohmann::json read_summary(const std::filesystem::path& folder) {
   std::ifstream in(folder / "summary.json");
   if (!in) return nullptr;
   try {
-    auto summary = nlohmann::json::parse(in);
-    const auto status = summary.value("status", "");
-    if (status == "converged" || status == "max_time_reached") return summary;
+    return nlohmann::json::parse(in);
   } catch (const nlohmann::json::exception&) {
+    return nullptr;
   }
-  return nullptr;
+}
+
+/// A case killed part way has a checkpoint and no summary saying it diverged: it continues from there (a diverged
+/// case starts again, so that a scene changed to cure the divergence is not refused by the resume check).
+bool resumable(const std::filesystem::path& folder) {
+  if (!std::filesystem::exists(folder / "checkpoint.h5")) return false;
+  const nlohmann::json summary = read_summary(folder);
+  return summary.is_null() || summary.value("status", "") != "diverged";
+}
+
+/// The summary of a case that finished (converged or ran to max_time), or null.
+nlohmann::json finished_summary(const std::filesystem::path& folder) {
+  nlohmann::json summary = read_summary(folder);
+  if (summary.is_null()) return nullptr;
+  const auto status = summary.value("status", "");
+  return status == "converged" || status == "max_time_reached" ? summary : nullptr;
 }
 
 }  // namespace
@@ -73,12 +89,14 @@ SweepProgress run_aoa_sweep(const AoaSweep& sweep, const IbmRunOptions& options)
         IbmRunOptions run = options;
         run.output_directory = folder;
         run.command_line += fmt::format(" [case {}]", name);
-        if (rank == 0) std::fprintf(stderr, "clumpflow study aoa-sweep: running %s\n", name.c_str());
+        run.resume = resumable(folder);
+        if (rank == 0)
+          std::fprintf(stderr, "clumpflow study aoa-sweep: %s %s\n", run.resume ? "resuming" : "running", name.c_str());
         const auto status = run_ibm_scene(scene, run);
         ++progress.run;
         if (status == RunStatus::diverged) ++progress.diverged;
-        std::ifstream in(folder / "summary.json");
-        summary = nlohmann::json::parse(in);
+        summary = read_summary(folder);
+        if (summary.is_null()) throw std::runtime_error(fmt::format("aoa-sweep: case {} wrote no readable summary.json", name));
       }
       rows.push_back(aoa_table_row(re, angle, name, summary));
     }

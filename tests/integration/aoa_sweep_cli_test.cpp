@@ -60,12 +60,17 @@ TEST(AoaSweepCli, DumbbellLiftVanishesOnItsSymmetryAxesAndTheSweepResumes) {
   EXPECT_LT(cd0, cd45);  // drag grows from axial to broadside flow
   EXPECT_LT(cd45, cd90);
 
-  // a killed sweep leaves a case without summary.json: only that case runs again
+  // a killed sweep leaves a case without summary.json: only that case runs again, continuing from its checkpoint
+  // (here the one written at its end), so its coefficients are those of the first sweep to the last digit
   std::filesystem::remove(dir + "/out/re20_angle45/summary.json");
   const auto second = run_clumpflow("study aoa-sweep " + study + " -o " + dir + "/out --quiet");
   ASSERT_EQ(second.exit_status, 0) << second.err;
   EXPECT_NE(second.err.find("1 run, 2 skipped"), std::string::npos) << second.err;
-  EXPECT_EQ(read_csv(dir + "/out/aoa_table.csv").size(), 4u);
+  EXPECT_NE(second.err.find("resuming re20_angle45"), std::string::npos) << second.err;
+  const auto again = read_csv(dir + "/out/aoa_table.csv");
+  ASSERT_EQ(again.size(), 4u);
+  EXPECT_EQ(again[2][4], table[2][4]);
+  EXPECT_EQ(again[2][6], table[2][6]);
 }
 
 TEST(AoaSweepCli, ASweepSceneWithItsOwnFlowIsRefused) {
