@@ -185,22 +185,38 @@ const NeighbourList& Engine::neighbour_list() const {
 
 void Engine::step() {
   prepare();
+  kick(0.5 * settings_.time_step);  // its screen is not needed: this state was screened at the end of the last step
+  advance_to_forces();
+  const bool kick_finite = kick(0.5 * settings_.time_step);
+  check_finite(step_count_, false, kick_finite);
+}
+
+// Steps in a row: the closing half kick of one step and the opening one of the next use the same force, so they
+// are one pass over the particles (v += (h/2)F/m twice, in the order of two separate kicks: bit for bit the result
+// of step() repeated). The last step closes with its own half kick, so the state between calls is synchronous.
+void Engine::run(std::uint64_t steps) {
+  if (steps == 0) return;
+  prepare();
+  const double half = 0.5 * settings_.time_step;
+  kick(half);
+  for (std::uint64_t s = 0; s < steps; ++s) {
+    advance_to_forces();
+    const bool kick_finite = s + 1 < steps ? kick_twice(half) : kick(half);
+    check_finite(step_count_, false, kick_finite);
+  }
+}
+
+// The middle of a step, after its opening half kick: drift, spheres, neighbours, forces at t + h; the clock advances.
+void Engine::advance_to_forces() {
   const double h = settings_.time_step;
-  kick(0.5 * h);  // its screen is not needed: this state was screened at the end of the last step
   const bool drift_finite = drift(h);
   check_finite(step_count_ + 1, true, drift_finite);  // before a non-finite position reaches the neighbour search
   update_spheres();
   force_time_ = time_ + h;
   update_neighbours();
   compute_forces(true);
-  const bool kick_finite = kick(0.5 * h);
   time_ += h;
   ++step_count_;
-  check_finite(step_count_, false, kick_finite);
-}
-
-void Engine::run(std::uint64_t steps) {
-  for (std::uint64_t s = 0; s < steps; ++s) step();
 }
 
 // Velocity Verlet half kick (Swope et al. 1982) and NO_SQUISH torque kick (Miller et al. 2002,
@@ -223,6 +239,29 @@ bool Engine::kick(double half_step) {
     const Eigen::Vector3d& l = particles_.angular_momentum[p];
     const Eigen::Vector3d& f = particles_.force[p];
     const Eigen::Vector3d& tau = particles_.torque[p];
+    screen += ((v - v) + (l - l)) + ((f - f) + (tau - tau));
+  }
+  return screen.x() + screen.y() + screen.z() == 0.0;
+}
+
+// Two half kicks with the same F and τ (the end of a step and the start of the next, run()): the sums in the order
+// of two kick() calls. The angular velocity of the intermediate state is not needed: an isotropic body's ω = L/I
+// is set from the final L; an anisotropic body's is recomputed by drift() from L and the new orientation.
+bool Engine::kick_twice(double half_step) {
+  Eigen::Vector3d screen = Eigen::Vector3d::Zero();
+  for (std::size_t p = 0; p < particles_.size(); ++p) {
+    const std::size_t k = particles_.template_index[p];
+    const Eigen::Vector3d& f = particles_.force[p];
+    const Eigen::Vector3d& tau = particles_.torque[p];
+    const Eigen::Vector3d dv = (half_step * template_inverse_mass_[k]) * f;
+    const Eigen::Vector3d dl = half_step * tau;
+    Eigen::Vector3d& v = particles_.velocity[p];
+    Eigen::Vector3d& l = particles_.angular_momentum[p];
+    v += dv;
+    v += dv;
+    l += dl;
+    l += dl;
+    if (template_is_isotropic_[k]) particles_.angular_velocity[p] = template_inverse_inertia_[k] * l;  // ω = L/I
     screen += ((v - v) + (l - l)) + ((f - f) + (tau - tau));
   }
   return screen.x() + screen.y() + screen.z() == 0.0;

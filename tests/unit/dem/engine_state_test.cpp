@@ -70,6 +70,57 @@ TEST(EngineState, RestoredEngineContinuesBitForBit) {
   EXPECT_EQ(original.sphere_contact_count(), restored.sphere_contact_count());
 }
 
+/// As make_bed, with single spheres and no rolling resistance: the block kernel and the isotropic rotation path.
+Engine make_sphere_bed() {
+  MaterialTable materials;
+  materials.add(make_material("grain", 1e7, 0.3, 2000.0, 0.5, 0.5));
+  materials.add(make_material("wall", std::numeric_limits<double>::infinity(), 0.3, 0.0, 0.6, 0.4));
+  EngineSettings settings;
+  settings.time_step = 2e-6;
+  settings.gravity = {0.0, 0.0, -9.81};
+  Engine engine(materials, settings);
+  geometry::Clump bead;
+  bead.name = "bead";
+  bead.spheres = {{{0.0, 0.0, 0.0}, 0.4e-3}};
+  engine.add_template(make_clump_template(bead, engine.materials(), 0));
+  for (const Wall& wall : make_box({0, 0, 0}, {0.006, 0.006, 0.02}, 1)) engine.add_wall(wall);
+  InsertionRequest request;
+  request.count = 80;
+  request.region_low = {0, 0, 0};
+  request.region_high = {0.006, 0.006, 0.008};
+  request.seed = 5;
+  EXPECT_TRUE(insert_random(engine, request).complete(request));
+  std::mt19937_64 random(13);
+  std::normal_distribution<double> gaussian(0.0, 0.3);
+  for (std::size_t p = 0; p < engine.particles().size(); ++p) {
+    const ParticleId id = engine.particles().id[p];
+    engine.set_velocity(id, {gaussian(random), gaussian(random), gaussian(random) - 0.5});
+    engine.set_angular_velocity(id, {100.0 * gaussian(random), 100.0 * gaussian(random), 100.0 * gaussian(random)});
+  }
+  return engine;
+}
+
+// run(n) merges the closing half kick of each step with the opening one of the next: the state after it must be
+// that of n calls of step(), to the last bit, for anisotropic clumps (rolling, one pair at a time) and for spheres
+// (block kernel, isotropic rotation).
+TEST(EngineState, ManyStepsInOneRunAreStepRepeatedBitForBit) {
+  for (Engine (*make)() : {&make_bed, &make_sphere_bed}) {
+    Engine stepped = make();
+    Engine run = make();
+    for (int s = 0; s < 15000; ++s) stepped.step();
+    run.run(2500);
+    run.run(1);
+    run.run(12499);
+    ASSERT_GT(run.sphere_contact_count(), 3u);
+    expect_identical(stepped.particles(), run.particles());
+    for (std::size_t p = 0; p < run.particles().size(); ++p)
+      EXPECT_EQ(stepped.particles().angular_velocity[p], run.particles().angular_velocity[p]);
+    EXPECT_EQ(stepped.time(), run.time());
+    EXPECT_EQ(stepped.step_count(), run.step_count());
+    EXPECT_EQ(stepped.energy().total(), run.energy().total());
+  }
+}
+
 // The restart does not store the Verlet list: it relies on the force loop visiting the touching pairs in the same
 // order whatever grid the list was built on. Two lists with different skins (hence cell edges) of one dense cloud
 // must list the touching pairs in the same order.

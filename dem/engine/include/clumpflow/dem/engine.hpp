@@ -97,6 +97,7 @@ class Engine {
   void prepare();
   /// One time step (see the file comment).
   void step();
+  /// `steps` time steps, bit for bit step() repeated, with one pass over the particles between steps instead of two.
   void run(std::uint64_t steps);
 
   [[nodiscard]] const Particles& particles() const { return particles_; }
@@ -151,6 +152,8 @@ class Engine {
  private:
   // Stages of step(), in order.
   bool kick(double half_step);
+  bool kick_twice(double half_step);
+  void advance_to_forces();
   bool drift(double step);
   void update_spheres();
   void update_neighbours();
