@@ -3,7 +3,8 @@
 domain chosen for that Re (finished cases are skipped, so a killed study resumes; cases shared with
 studies/sphere_error_vs_time are not rerun), then tabulates c_D with its uncertainty, the error against the
 reference, the control-volume cross-check, mean lift, Strouhal number (unsteady cases), cells, steps and wall
-time; a generalised Richardson extrapolation per Re over its three finest resolutions; and plots c_D against
+time; a generalised Richardson extrapolation per Re over its three finest resolutions (or, where those give no
+observed order, the two finest with the formal order 2 if both show the same wake state); and plots c_D against
 Re with the references. Cases of PetIBM's domain are also run once in a domain twice as large (study.json
 domain_check), and the Richardson value is corrected by that ratio. --check exits 1 when a case at the check
 resolution misses max_error, an extrapolated (and domain-corrected) value misses max_richardson_error, or a case
@@ -16,7 +17,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
 from ibm_cases import check_status, domain_block, run_case, sphere_study_arguments  # noqa: E402
-from richardson import richardson  # noqa: E402
+from richardson import extrapolate_with_order, richardson  # noqa: E402
 
 
 def end_block(end):
@@ -56,6 +57,31 @@ def domain_effect(study, rows, domain_rows, re):
     base = [r["c_d"] for r in rows if r["re"] == re and r["resolution"] == resolution]
     large = [r["c_d"] for r in domain_rows if r["re"] == re]
     return large[0] / base[0] if base and large else None
+
+
+def two_grid_extrapolation(study, case, rows, domain_rows, re, points):
+    """Fallback when three grids give no observed order: the two finest grids with the scheme's formal order
+    (study.json two_grid: order 2, Roache 1998's practice), used only when both grids show the same wake state
+    (mean |C_L| within two_grid.max_lift_difference: a grid that moved the wake to another branch, as at Re 300,
+    is not in an asymptotic range at all). Returns the result record, or None."""
+    rule = study["two_grid"]
+    fine, coarse = [next(r for r in rows if r["re"] == re and abs(1.0 / r["resolution"] - h) < 1e-12) for h, _ in points[:2]]
+    if abs(fine["mean_lift"] - coarse["mean_lift"]) > rule["max_lift_difference"]:
+        print(f"  no two-grid value either: |C_L| {coarse['mean_lift']:.4f} at D/h {coarse['resolution']}, "
+              f"{fine['mean_lift']:.4f} at D/h {fine['resolution']} (another wake state)")
+        return None
+    value = extrapolate_with_order(points[:2], rule["order"])
+    result = {"re": re, "order": rule["order"], "order_assumed": True, "extrapolated": value,
+              "resolutions": [coarse["resolution"], fine["resolution"]], "error": value / case["reference"] - 1.0}
+    factor = domain_effect(study, rows, domain_rows, re)
+    if factor is not None:
+        result.update({"domain_factor": factor, "corrected": value * factor,
+                       "corrected_error": value * factor / case["reference"] - 1.0})
+    print(f"  two-grid value (D/h {coarse['resolution']}, {fine['resolution']}, order {rule['order']} assumed): "
+          f"{value:.4f} ({100 * result['error']:+.2f}%)"
+          + (f"; times the domain factor {factor:.4f}: {result['corrected']:.4f} ({100 * result['corrected_error']:+.2f}%)"
+             if factor is not None else ""))
+    return result
 
 
 def main():
@@ -117,13 +143,12 @@ def main():
                 print(f"Richardson Re {re_text}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
                       f"observed order {result['order']:.2f}")
             else:
-                missing_extrapolations.append(float(re_text))
-                finest = points[0][1]
-                factor = domain_effect(study, rows, domain_rows, float(re_text))
-                best = finest * factor if factor is not None else finest
-                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}; "
-                      f"finest grid{' times the domain factor' if factor is not None else ''}: {best:.4f} "
-                      f"({100 * (best / case['reference'] - 1.0):+.2f}%)")
+                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}")
+                result = two_grid_extrapolation(study, case, rows, domain_rows, float(re_text), points)
+                if result is None:
+                    missing_extrapolations.append(float(re_text))
+                else:
+                    extrapolations.append(result)
     with open(os.path.join(args.output, "drag_curve_richardson.json"), "w") as f:
         json.dump(extrapolations, f, indent=2)
     plot(study, rows, extrapolations, os.path.join(args.output, "drag_curve.png"))
