@@ -124,6 +124,23 @@ void Engine::set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_
   particles_.angular_velocity[*index] = angular_velocity_world_frame;
 }
 
+void Engine::set_external_force(ParticleId id, const Eigen::Vector3d& force, const Eigen::Vector3d& torque) {
+  const auto index = particles_.index_of(id);
+  if (!index) throw std::out_of_range(fmt::format("set_external_force: no particle with id {}", id));
+  if (!force.allFinite() || !torque.allFinite())
+    throw_input_error(fmt::format("particle {}", id), "external force", vector_text(force) + ", torque " + vector_text(torque),
+                      "a finite force (N) and torque (N m)");
+  particles_.external_force[*index] = force;
+  particles_.external_torque[*index] = torque;
+  external_forces_active_ = true;
+}
+
+void Engine::clear_external_forces() {
+  std::fill(particles_.external_force.begin(), particles_.external_force.end(), Eigen::Vector3d::Zero());
+  std::fill(particles_.external_torque.begin(), particles_.external_torque.end(), Eigen::Vector3d::Zero());
+  external_forces_active_ = false;
+}
+
 // Per template pair (and per template and wall, with m* = M): m* and the factors of the Hertz–Mindlin law that
 // do not depend on the contact (contact_model.hpp): k_n = 4/3 E* √(R*δ), k_t = 8 G* √(R*δ),
 // γ_n = −2√(5/6) β √(S_n m*) = [−2√(5/6) β √(2 E* m*)] (R*δ)^(1/4), γ_t = [−2√(5/6) β √(8 G* m*)] (R*δ)^(1/4).
@@ -316,6 +333,12 @@ void Engine::compute_forces(bool update_history) {
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     particles_.force[p] = templates_[particles_.template_index[p]].mass * settings_.gravity;
     particles_.torque[p].setZero();
+  }
+  if (external_forces_active_) {  // a scene without a coupling does not pay for the pass
+    for (std::size_t p = 0; p < particles_.size(); ++p) {
+      particles_.force[p] += particles_.external_force[p];
+      particles_.torque[p] += particles_.external_torque[p];
+    }
   }
   elastic_energy_ = 0.0;
   sphere_contact_count_ = 0;

@@ -13,6 +13,8 @@ std::size_t Particles::push_back(const ParticleState& state) {
   angular_velocity.push_back(Eigen::Vector3d::Zero());
   force.push_back(Eigen::Vector3d::Zero());
   torque.push_back(Eigen::Vector3d::Zero());
+  external_force.push_back(Eigen::Vector3d::Zero());
+  external_torque.push_back(Eigen::Vector3d::Zero());
   index_of_id_[state.id] = index;
   return index;
 }
@@ -32,7 +34,8 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   std::vector<std::size_t> templates;
   apply_order(template_index, order, templates);
   std::vector<Eigen::Vector3d> vectors;
-  for (auto* v : {&position, &velocity, &angular_momentum, &angular_velocity, &force, &torque}) apply_order(*v, order, vectors);
+  for (auto* v : {&position, &velocity, &angular_momentum, &angular_velocity, &force, &torque, &external_force,
+                  &external_torque}) apply_order(*v, order, vectors);
   std::vector<Eigen::Quaterniond> quaternions;
   apply_order(orientation, order, quaternions);
   for (std::size_t i = 0; i < id.size(); ++i) index_of_id_[id[i]] = i;
@@ -51,6 +54,8 @@ void Particles::swap_remove(std::size_t index) {
     angular_velocity[index] = angular_velocity[last];
     force[index] = force[last];
     torque[index] = torque[last];
+    external_force[index] = external_force[last];
+    external_torque[index] = external_torque[last];
     index_of_id_[id[index]] = index;
   }
   id.pop_back();
@@ -62,6 +67,8 @@ void Particles::swap_remove(std::size_t index) {
   angular_velocity.pop_back();
   force.pop_back();
   torque.pop_back();
+  external_force.pop_back();
+  external_torque.pop_back();
 }
 
 ParticleState Particles::state(std::size_t index) const {

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/engine.hpp"
@@ -174,4 +175,47 @@ TEST(Engine, FreeFallIsExactUnderVelocityVerlet) {
   const EnergyReport energy = engine.energy();
   const double mass = engine.clump_template(0).mass;
   EXPECT_NEAR(energy.total(), mass * (0.5 * (0.25 + 4.0) + 9.81 * 1.0), 1e-12 * mass * 10);
+}
+
+// The coupling hook: a constant external force F and torque τ on free spheres give v = F t/m, x = ½ (F/m) t²
+// (velocity Verlet is exact for a constant force) and L = τ t, ω = τ t/I, each particle its own, through the
+// spatial re-sorting of the particle arrays at every list rebuild; after the clear only gravity (none here) acts.
+TEST(Engine, ExternalForcesActOnTheirParticlesUntilCleared) {
+  const MaterialTable materials = one_material();
+  EngineSettings settings = small_step();
+  settings.time_step = 1e-4;
+  settings.spatial_sorting = true;
+  Engine engine(materials, settings);
+  const std::size_t t = engine.add_template(make_sphere_template(1e-3, materials, 0));
+  std::vector<ParticleId> ids;
+  for (int k = 0; k < 20; ++k)
+    ids.push_back(engine.add_particle({t, Eigen::Vector3d(0.01 * (k % 5), 0.01 * (k / 5), 0.0), Eigen::Quaterniond::Identity(),
+                                       Eigen::Vector3d::Zero()}));
+  const auto force_of = [](ParticleId id) { return Eigen::Vector3d(1e-5 * static_cast<double>(id), -2e-5, 3e-6); };
+  const auto torque_of = [](ParticleId id) { return Eigen::Vector3d(0.0, 1e-9 * static_cast<double>(id), 0.0); };
+  for (const ParticleId id : ids) engine.set_external_force(id, force_of(id), torque_of(id));
+  engine.run(500);
+  const double time = engine.time();
+  const double mass = engine.clump_template(t).mass;
+  const double inertia = engine.clump_template(t).principal_inertia.x();
+  EXPECT_GT(engine.neighbour_list().build_count(), 1u);  // the arrays were re-sorted on the way
+  for (const ParticleId id : ids) {
+    const std::size_t p = *engine.index_of(id);
+    const Eigen::Vector3d start(0.01 * static_cast<double>((id - 1) % 5), 0.01 * static_cast<double>((id - 1) / 5), 0.0);
+    EXPECT_LT((engine.particles().velocity[p] - force_of(id) * time / mass).norm(), 1e-12 * (force_of(id) * time / mass).norm());
+    EXPECT_LT((engine.particles().position[p] - start - 0.5 * force_of(id) / mass * time * time).norm(), 1e-15 + 1e-12 * start.norm());
+    EXPECT_LT((engine.particles().angular_velocity[p] - torque_of(id) * time / inertia).norm(),
+              1e-12 * (torque_of(id) * time / inertia).norm());
+  }
+  // after the clear the force of the last evaluation still closes its half step (velocity Verlet), then none acts
+  engine.clear_external_forces();
+  const ParticleId first = engine.particles().id[0];
+  const Eigen::Vector3d before = engine.particles().velocity[0];
+  engine.run(1);
+  const Eigen::Vector3d after = engine.particles().velocity[*engine.index_of(first)];
+  EXPECT_LT((after - before - 0.5 * settings.time_step * force_of(first) / mass).norm(), 1e-12 * before.norm());
+  engine.run(10);
+  EXPECT_EQ(engine.particles().velocity[*engine.index_of(first)], after);
+  EXPECT_THROW(engine.set_external_force(999, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()), std::out_of_range);
+  EXPECT_THROW(engine.set_external_force(ids[0], Eigen::Vector3d(std::nan(""), 0, 0), Eigen::Vector3d::Zero()), InputError);
 }

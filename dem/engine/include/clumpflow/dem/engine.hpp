@@ -118,6 +118,13 @@ class Engine {
   /// Not validated: a non-finite value is caught by the next step's NaN check.
   void set_velocity(ParticleId id, const Eigen::Vector3d& velocity);
   void set_angular_velocity(ParticleId id, const Eigen::Vector3d& angular_velocity_world);
+  /// External force and torque (world, torque about the centre of mass) on a particle — the hook of a fluid
+  /// coupling (drag, lift, pressure gradient): added to gravity and the contacts at every force evaluation from
+  /// the next step on, until set again or cleared. Not part of export_state(): the caller sets them again after a
+  /// restore. Throws std::out_of_range for an unknown id, InputError for a non-finite value.
+  void set_external_force(ParticleId id, const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
+  /// Sets every external force and torque back to zero (and stops adding them).
+  void clear_external_forces();
 
   /// Energies at the current time (after a full step velocities and positions are synchronous).
   [[nodiscard]] EnergyReport energy() const;
@@ -234,6 +241,7 @@ class Engine {
   std::uint64_t step_count_ = 0;
   ParticleId next_id_ = 1;
   bool prepared_ = false;
+  bool external_forces_active_ = false;  // some particle has had an external force or torque set since the last clear
 };
 
 }  // namespace clumpflow::dem

@@ -49,9 +49,11 @@ struct Particles {
   std::vector<Eigen::Vector3d> angular_velocity;  ///< world frame, derived from (q, L) after each update
   std::vector<Eigen::Vector3d> force;             ///< N, world, from the last force evaluation
   std::vector<Eigen::Vector3d> torque;            ///< N m, world, about the centre of mass
+  std::vector<Eigen::Vector3d> external_force;    ///< N, world, set by a caller (a fluid coupling), added every step
+  std::vector<Eigen::Vector3d> external_torque;   ///< N m, world, about the centre of mass, likewise
 
   [[nodiscard]] std::size_t size() const { return id.size(); }
-  /// Appends (force, torque zero; angular velocity to be set by the caller). Returns the index.
+  /// Appends (forces and torques zero; angular velocity to be set by the caller). Returns the index.
   std::size_t push_back(const ParticleState& state);
   /// Removes index by moving the last particle into it.
   void swap_remove(std::size_t index);
