@@ -59,8 +59,7 @@ inline std::unique_ptr<dem::Engine> make_settling_engine(const SettlingScene& sc
   dem::InsertionRequest request;
   request.template_index = t;
   request.count = scene.particles;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d(0.1, 0.1, scene.insertion_height);
+  request.region = dem::BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 0.1, scene.insertion_height)};
   request.seed = scene.seed;
   inserted = dem::insert_random(*engine, request).ids.size();
   engine->prepare();

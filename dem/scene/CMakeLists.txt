@@ -5,9 +5,11 @@ add_library(clumpflow_dem_scene
   src/to_json.cpp
   src/read_materials.cpp
   src/read_templates.cpp
+  src/axis_readers.cpp
   src/wall_readers.cpp
   src/read_walls.cpp
   src/read_contact.cpp
+  src/read_region.cpp
   src/read_insertions.cpp
   src/read_run_control.cpp
   src/read_scene.cpp

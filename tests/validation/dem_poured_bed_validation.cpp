@@ -34,8 +34,7 @@ TEST(PouredBed, InteriorPackingFractionIsARandomFrictionalPacking) {
   InsertionRequest request;
   request.template_index = t;
   request.count = 4000;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d(width, width, 0.08);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d(width, width, 0.08)};
   ASSERT_TRUE(insert_random(engine, request).complete(request));
   engine.run(60000);  // 0.3 s: the fall from 8 cm takes 0.13 s
   double kinetic = engine.energy().translational;

@@ -63,8 +63,7 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
   DistributionInsertionRequest general;
   general.distribution = {{request.template_index, 1.0}};
   general.count = request.count;
-  general.region_low = request.region_low;
-  general.region_high = request.region_high;
+  general.region = request.region;
   general.velocity = request.velocity;
   general.random_orientation = request.random_orientation;
   general.minimum_gap = request.minimum_gap;
@@ -76,8 +75,8 @@ InsertionResult insert_random(Engine& engine, const InsertionRequest& request) {
 InsertionResult insert_distribution(Engine& engine, const DistributionInsertionRequest& request) {
   const std::string source = "insertion";
   if (request.distribution.empty()) throw_input_error(source, "distribution", "empty", "at least one template");
+  validate_region(request.region);
   double fraction_sum = 0.0;
-  std::vector<Eigen::Vector3d> lows, highs;
   double largest_radius = 0.0;
   for (const TemplateFraction& entry : request.distribution) {
     if (entry.template_index >= engine.templates().size())
@@ -87,24 +86,11 @@ InsertionResult insert_distribution(Engine& engine, const DistributionInsertionR
       throw_input_error(source, "number_fraction", fmt::format("{}", entry.number_fraction), "a fraction >= 0");
     fraction_sum += entry.number_fraction;
     const ClumpTemplate& shape = engine.clump_template(entry.template_index);
-    // The centre of mass must keep the whole clump (bounding radius b) inside the box.
-    lows.push_back(request.region_low.array() + shape.bounding_radius);
-    highs.push_back(request.region_high.array() - shape.bounding_radius);
-    if (request.region_low.allFinite() && request.region_high.allFinite() &&
-        (request.region_low.array() < request.region_high.array()).all() && !(lows.back().array() <= highs.back().array()).all())
-      throw_input_error(source, "region", "a box smaller than the clump",
-                        fmt::format("edges of at least 2 × the bounding radius {} m of '{}'", shape.bounding_radius,
-                                    shape.name));
+    // The centre of mass must keep the whole clump (bounding radius b) inside the region.
+    require_room_for(request.region, shape.bounding_radius, shape.name);
     largest_radius = std::max(largest_radius, *std::max_element(shape.sphere_radii.begin(), shape.sphere_radii.end()));
   }
   if (!(fraction_sum > 0.0)) throw_input_error(source, "number_fraction", "all 0", "fractions with a positive sum");
-  if (!request.region_low.allFinite() || !request.region_high.allFinite() ||
-      !(request.region_low.array() < request.region_high.array()).all())
-    throw_input_error(source, "region", fmt::format("({}, {}, {}) to ({}, {}, {})", request.region_low.x(),
-                                                    request.region_low.y(), request.region_low.z(),
-                                                    request.region_high.x(), request.region_high.y(),
-                                                    request.region_high.z()),
-                      "finite box corners with low < high on every axis");
   if (!std::isfinite(request.minimum_gap) || request.minimum_gap < 0.0)
     throw_input_error(source, "minimum_gap", fmt::format("{}", request.minimum_gap), "a gap >= 0 (m)");
 
@@ -135,14 +121,11 @@ InsertionResult insert_distribution(Engine& engine, const DistributionInsertionR
     }
     const std::size_t template_index = request.distribution[pick].template_index;
     const ClumpTemplate& shape = engine.clump_template(template_index);
-    const Eigen::Vector3d& low = lows[pick];
-    const Eigen::Vector3d& high = highs[pick];
     centres.resize(shape.sphere_count());
     bool placed = false;
     for (std::size_t attempt = 0; attempt < request.attempts_per_clump && !placed; ++attempt) {
       ++result.attempts;
-      Eigen::Vector3d position;
-      for (int k = 0; k < 3; ++k) position[k] = low[k] + (high[k] - low[k]) * unit(random);
+      const Eigen::Vector3d position = sample_centre(request.region, shape.bounding_radius, random);
       Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
       if (request.random_orientation)
         orientation = Eigen::Quaterniond(gaussian(random), gaussian(random), gaussian(random), gaussian(random)).normalized();

@@ -32,8 +32,7 @@ InsertionResult RateInsertion::insert_due(Engine& engine) {
     DistributionInsertionRequest batch;
     batch.distribution = settings_.distribution;
     batch.count = due - requested_;
-    batch.region_low = settings_.region_low;
-    batch.region_high = settings_.region_high;
+    batch.region = settings_.region;
     batch.velocity = settings_.velocity;
     batch.random_orientation = settings_.random_orientation;
     batch.minimum_gap = settings_.minimum_gap;

@@ -1,4 +1,4 @@
-// insertion: a list of random insertions into boxes at t = 0 (dem/insertion.hpp).
+// insertion: a list of random insertions into regions (box or cylinder) at t = 0 (dem/insertion.hpp).
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -26,16 +26,7 @@ void read_insertions(const SceneNode& insertions, Scene& scene) {
     const SceneNode count = node.required("count");
     request.count = static_cast<std::size_t>(count.as_integer_at_least(1));
     insertion.count_location = fmt::format("{}:{}", count.source(), count.location());
-    const SceneNode region = node.required("region");
-    region.allow_only({"low", "high"});
-    request.region_low = region.required("low").as_vector3();
-    const SceneNode high = region.required("high");
-    request.region_high = high.as_vector3();
-    if (!(request.region_low.array() < request.region_high.array()).all()) high.fail("corners with low < high on every axis");
-    const dem::ClumpTemplate& shape = scene.templates[request.template_index];
-    if (!((request.region_high - request.region_low).array() >= 2.0 * shape.bounding_radius).all())
-      high.fail(fmt::format("a region at least 2 × the bounding radius {:.6g} m of '{}' wide on every axis",
-                            shape.bounding_radius, shape.name));
+    request.region = read_region(node.required("region"), {&scene.templates[request.template_index]});
     if (const auto seed = node.optional("seed")) request.seed = static_cast<std::uint64_t>(seed->as_integer_at_least(0));
     request.random_orientation = node.bool_or("random_orientation", true);
     if (const auto velocity = node.optional("velocity")) request.velocity = velocity->as_vector3();

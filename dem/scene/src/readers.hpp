@@ -17,6 +17,14 @@ void located_at(const SceneNode& node, const std::function<void()>& action);
 /// entries() of a named map, refusing a name written twice (yaml-cpp keeps duplicates silently).
 [[nodiscard]] std::vector<std::pair<std::string, SceneNode>> named_entries(const SceneNode& map, std::string_view what);
 
+/// A direction [x, y, z], normalised; zero refused (walls and insertion regions).
+[[nodiscard]] Eigen::Vector3d read_direction(const SceneNode& node);
+/// `axial_range: [min, max]` (m along an axis from its point), min < max.
+[[nodiscard]] std::pair<double, double> read_axial_range(const SceneNode& range);
+/// An insertion `region:`, {low, high} (a box) or {cylinder: {axis_point, axis_direction, radius, axial_range}},
+/// refused where it cannot hold one clump of each of `shapes` (at `high`, `radius` or `axial_range`).
+[[nodiscard]] dem::InsertionRegion read_region(const SceneNode& region, const std::vector<const dem::ClumpTemplate*>& shapes);
+
 /// A material index from a name written at `node`.
 [[nodiscard]] std::size_t material_named(const dem::MaterialTable& materials, const SceneNode& node);
 

@@ -16,11 +16,8 @@
 namespace clumpflow::dem_scene {
 namespace {
 
-Eigen::Vector3d read_direction(const SceneNode& node) {
-  const Eigen::Vector3d v = node.as_vector3();
-  if (v.norm() == 0.0) node.fail("a non-zero direction [x, y, z]");
-  return v.normalized();
-}
+using detail::read_axial_range;
+using detail::read_direction;
 
 /// The optional `motion:` block of any wall (dem::WallMotion): velocity, angular_velocity, axis_point.
 dem::WallMotion read_motion(const SceneNode& wall) {
@@ -33,13 +30,6 @@ dem::WallMotion read_motion(const SceneNode& wall) {
   if (const auto w = node->optional("angular_velocity")) motion.angular_velocity = w->as_vector3();
   if (const auto a = node->optional("axis_point")) motion.axis_point = a->as_vector3();
   return motion;
-}
-
-/// `axial_range: [min, max]` (m along the axis from its point), min < max.
-std::pair<double, double> read_axial_range(const SceneNode& range) {
-  const auto values = range.as_numbers(2);
-  if (values.size() != 2 || !(values[0] < values[1])) range.fail("[min, max] with min < max (m along the axis)");
-  return {values[0], values[1]};
 }
 
 }  // namespace

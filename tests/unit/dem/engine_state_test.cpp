@@ -19,8 +19,7 @@ Engine make_bed() {
   for (const Wall& wall : make_box({0, 0, 0}, {0.006, 0.006, 0.02}, 1)) engine.add_wall(wall);
   InsertionRequest request;
   request.count = 40;
-  request.region_low = {0, 0, 0};
-  request.region_high = {0.006, 0.006, 0.008};
+  request.region = BoxRegion{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.006, 0.006, 0.008)};
   request.velocity = {0.05, -0.03, -0.5};
   request.seed = 3;
   const InsertionResult inserted = insert_random(engine, request);

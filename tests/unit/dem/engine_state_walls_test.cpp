@@ -26,8 +26,7 @@ Engine make_funnel_bed() {
   engine.add_wall(Wall("funnel", funnel, 1));
   InsertionRequest request;
   request.count = 25;
-  request.region_low = {-2e-3, -2e-3, 3e-3};
-  request.region_high = {2e-3, 2e-3, 0.012};
+  request.region = BoxRegion{Eigen::Vector3d(-2e-3, -2e-3, 3e-3), Eigen::Vector3d(2e-3, 2e-3, 0.012)};
   request.velocity = {0.0, 0.0, -0.5};
   request.seed = 7;
   const InsertionResult inserted = insert_random(engine, request);

@@ -41,8 +41,7 @@ TEST(Insertion, PlacesNonOverlappingClumpsInsideTheRegion) {
   InsertionRequest request;
   request.template_index = box.dumbbell;
   request.count = 150;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d::Constant(0.02);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.02)};
   request.velocity = Eigen::Vector3d(0, 0, -1);
   const InsertionResult result = insert_random(engine, request);
   ASSERT_TRUE(result.complete(request)) << result.ids.size();
@@ -68,8 +67,7 @@ TEST(Insertion, PlacesNonOverlappingClumpsInsideTheRegion) {
 TEST(Insertion, IsDeterministicAndStopsWhenFull) {
   InsertionRequest request;
   request.count = 30;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d::Constant(0.02);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.02)};
   Box first = make_box_engine(), second = make_box_engine();
   request.template_index = first.dumbbell;
   insert_random(*first.engine, request);
@@ -81,12 +79,12 @@ TEST(Insertion, IsDeterministicAndStopsWhenFull) {
   // a 4.5 mm cube holds one or two dumbbells (bounding radius 1.8 mm), never 100
   Box small = make_box_engine();
   request.count = 100;
-  request.region_high = Eigen::Vector3d::Constant(4.5e-3);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(4.5e-3)};
   request.attempts_per_clump = 200;
   const InsertionResult partial = insert_random(*small.engine, request);
   EXPECT_GE(partial.ids.size(), 1u);
   EXPECT_LT(partial.ids.size(), 100u);
   EXPECT_FALSE(partial.complete(request));
-  request.region_high = Eigen::Vector3d::Constant(3e-3);  // smaller than the clump
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(3e-3)};  // smaller than the clump
   EXPECT_THROW(insert_random(*small.engine, request), clumpflow::InputError);
 }

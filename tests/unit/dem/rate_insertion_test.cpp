@@ -48,8 +48,7 @@ TEST(RateInsertion, BatchesFollowTheRateAndAvoidFallingParticles) {
   settings.distribution = {{bin.sizes[0], 0.5}, {bin.sizes[1], 0.3}, {bin.sizes[2], 0.2}};
   settings.rate = 3333.0;  // 9.999 per batch: the cumulative floor gives 9, 19, ..., 99
   settings.interval = 3e-3;
-  settings.region_low = Eigen::Vector3d(0, 0, 0.05);
-  settings.region_high = Eigen::Vector3d(0.04, 0.04, 0.08);
+  settings.region = BoxRegion{Eigen::Vector3d(0, 0, 0.05), Eigen::Vector3d(0.04, 0.04, 0.08)};
   settings.velocity = Eigen::Vector3d(0, 0, -0.5);
   RateInsertion insertion(settings);
   Engine& engine = *bin.engine;
@@ -75,8 +74,7 @@ TEST(RateInsertion, DistributionDrawsTemplatesByNumberFraction) {
   DistributionInsertionRequest request;
   request.distribution = {{bin.sizes[0], 5.0}, {bin.sizes[1], 3.0}, {bin.sizes[2], 2.0}};  // normalised: 0.5/0.3/0.2
   request.count = 2000;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d(0.3, 0.3, 0.6);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.3, 0.3, 0.6)};
   const InsertionResult result = insert_distribution(*bin.engine, request);
   ASSERT_EQ(result.ids.size(), 2000u);
   std::size_t counts[3] = {0, 0, 0};

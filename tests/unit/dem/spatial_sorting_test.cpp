@@ -22,8 +22,7 @@ std::unique_ptr<Engine> settling(bool sorted, const MaterialTable& materials, st
   InsertionRequest request;
   request.template_index = t;
   request.count = 300;
-  request.region_low = Eigen::Vector3d::Zero();
-  request.region_high = Eigen::Vector3d(0.02, 0.02, 0.02);
+  request.region = BoxRegion{Eigen::Vector3d::Zero(), Eigen::Vector3d(0.02, 0.02, 0.02)};
   insert_random(*engine, request);
   return engine;
 }

@@ -41,8 +41,7 @@ dem::Engine make_engine() {
   for (const dem::Wall& wall : dem::make_box({0, 0, 0}, {0.006, 0.006, 0.006}, 1)) engine.add_wall(wall);
   dem::InsertionRequest request;
   request.count = 30;
-  request.region_low = {0, 0, 0};
-  request.region_high = {0.006, 0.006, 0.006};
+  request.region = dem::BoxRegion{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.006, 0.006, 0.006)};
   request.velocity = {0.4, -0.3, 0.2};
   request.seed = 9;
   const auto inserted = dem::insert_random(engine, request);

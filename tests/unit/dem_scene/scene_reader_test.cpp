@@ -243,6 +243,53 @@ TEST(SceneReader, TimeStepAboveTheLimitsIsRefusedUnlessForced) {
   EXPECT_DOUBLE_EQ(forced.run.time_step, 1e-3);
 }
 
+// A cylinder region is spelt as a cylinder wall (axis_point, axis_direction normalised, radius, axial_range).
+TEST(SceneReader, CylinderRegionIsReadAndRefusedWhereItCannotHoldTheClump) {
+  const std::string box = "region: {low: [0, 0, 0.01], high: [0.02, 0.02, 0.06]}";
+  const auto with_cylinder = [&](const std::string& cylinder) { return scene_with(box, "region: {cylinder: " + cylinder + "}"); };
+  const Scene scene = read_scene(write_scene(
+      with_cylinder("{axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 2], radius: 0.008, axial_range: [0.01, 0.06]}")));
+  const auto& cylinder = std::get<dem::CylinderRegion>(scene.insertions[0].request.region);
+  EXPECT_EQ(cylinder.axis_point, Eigen::Vector3d(0.01, 0.01, 0));
+  EXPECT_EQ(cylinder.axis_direction, Eigen::Vector3d(0, 0, 1));  // normalised, as a wall's
+  EXPECT_EQ(cylinder.radius, 0.008);
+  EXPECT_EQ(cylinder.axial_min, 0.01);
+  EXPECT_EQ(cylinder.axial_max, 0.06);
+  const dem::Engine engine = build_engine(scene);
+  for (std::size_t i = 0; i < 20; ++i)  // the beads (r = 1 mm) inside the shrunk cylinder
+    EXPECT_TRUE(dem::region_contains(cylinder, engine.particles().position[i], 1e-3 - 1e-15)) << i;
+
+  const std::string good = "axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 1]";
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.06], height: 1}"))
+                .find("(insertion[0].region.cylinder.height): got 'height', expected one of the keys axis_point, "
+                      "axis_direction, radius, axial_range"),
+            std::string::npos);
+  EXPECT_NE(error_of(scene_with(box, "region: {cylinder: {" + good + ", radius: 0.008, axial_range: [0, 1]}, low: [0, 0, 0]}"))
+                .find("(insertion[0].region.low): got 'low', expected one of the keys cylinder"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 0], radius: 0.008, axial_range: [0, 1]}"))
+                .find("(insertion[0].region.cylinder.axis_direction): got '[0, 0, 0]', expected a non-zero direction"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.001, axial_range: [0.01, 0.06]}"))
+                .find("(insertion[0].region.cylinder.radius): got '0.001', expected a radius larger than the bounding "
+                      "radius 0.001 m of 'bead'"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: -0.008, axial_range: [0.01, 0.06]}"))
+                .find("(insertion[0].region.cylinder.radius): got '-0.008', expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.06, 0.01]}"))
+                .find("(insertion[0].region.cylinder.axial_range): got '[0.06, 0.01]', expected [min, max] with min < max"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.0115]}"))
+                .find("(insertion[0].region.cylinder.axial_range): got '[0.01, 0.0115]', expected a range at least 2 × "
+                      "the bounding radius 0.001 m of 'bead' long"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_cylinder("{" + good + ", axial_range: [0.01, 0.06]}"))
+                .find("expected the key 'insertion[0].region.cylinder.radius'"),
+            std::string::npos);
+  EXPECT_NE(error_of(scene_with(box, "region: [0, 0, 0]")).find("(insertion[0].region): got '"), std::string::npos);
+}
+
 TEST(SceneReader, AFullRegionIsRefusedAtTheCount) {
   // 2 mm beads in a 4 mm cube: at most 8 fit on a simple cubic lattice, far fewer by random sequential addition
   const std::string message = error_of(scene_with("count: 20\n    region: {low: [0, 0, 0.01], high: [0.02, 0.02, 0.06]}",

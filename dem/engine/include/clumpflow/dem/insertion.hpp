@@ -1,25 +1,26 @@
 #pragma once
-/// @brief Insertion of clumps at random, non-overlapping positions in a box region by random sequential
-/// addition (rejection sampling, as LIGGGHTS fix insert/pack does with its overlap check): one template
-/// (insert_random), a size/shape distribution given as templates with number fractions (insert_distribution,
-/// as LIGGGHTS fix particledistribution/discrete), or batches at a rate during a run (rate_insertion.hpp).
-/// Each clump is placed with uniformly random orientation (Shoemake, Graphics Gems III, 1992: a normalised
-/// 4-D Gaussian is uniform on the unit quaternions) so that it lies inside the region, overlaps no sphere
-/// already in the engine or placed before, and no wall. Deterministic for a given seed.
+/// @brief Insertion of clumps at random, non-overlapping positions in a region (a box or a finite cylinder,
+/// insertion_region.hpp) by random sequential addition (rejection sampling, as LIGGGHTS fix insert/pack does
+/// with its overlap check): one template (insert_random), a size/shape distribution given as templates with
+/// number fractions (insert_distribution, as LIGGGHTS fix particledistribution/discrete), or batches at a rate
+/// during a run (rate_insertion.hpp). Each clump is placed with uniformly random orientation (Shoemake,
+/// Graphics Gems III, 1992: a normalised 4-D Gaussian is uniform on the unit quaternions) so that it lies
+/// inside the region, overlaps no sphere already in the engine or placed before, and no wall. Deterministic
+/// for a given seed.
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "clumpflow/dem/engine.hpp"
+#include "clumpflow/dem/insertion_region.hpp"
 
 namespace clumpflow::dem {
 
 struct InsertionRequest {
   std::size_t template_index = 0;
   std::size_t count = 0;                                  ///< clumps wanted
-  Eigen::Vector3d region_low = Eigen::Vector3d::Zero();   ///< m, box corners; whole clumps stay inside
-  Eigen::Vector3d region_high = Eigen::Vector3d::Zero();
+  InsertionRegion region;  ///< m; whole clumps stay inside
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();     ///< m/s, given to every inserted clump
   bool random_orientation = true;  ///< false: principal frame = world frame
   double minimum_gap = 0.0;        ///< m, extra clearance required between spheres
@@ -43,8 +44,7 @@ struct TemplateFraction {
 struct DistributionInsertionRequest {
   std::vector<TemplateFraction> distribution;
   std::size_t count = 0;
-  Eigen::Vector3d region_low = Eigen::Vector3d::Zero();
-  Eigen::Vector3d region_high = Eigen::Vector3d::Zero();
+  InsertionRegion region;
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   bool random_orientation = true;
   double minimum_gap = 0.0;
@@ -54,7 +54,7 @@ struct DistributionInsertionRequest {
 
 /// Places up to request.count clumps; stops early when a clump finds no place within its budget (the region
 /// is full), so the caller decides whether fewer is acceptable. Throws InputError for an unknown template,
-/// a region whose corners are not ordered, or one too small to hold the clump.
+/// an invalid region (validate_region), or one too small to hold the clump (require_room_for).
 InsertionResult insert_random(Engine& engine, const InsertionRequest& request);
 
 /// Places up to request.count clumps drawn from the distribution, each in the region and overlapping nothing

@@ -1,9 +1,10 @@
 #pragma once
 /// @brief Insertion at a rate during a run (LIGGGHTS fix insert/rate/region, fix pour): every `interval`
 /// seconds from `start_time` a batch of clumps, drawn from a template distribution by number fraction, is
-/// placed in a box region without overlapping anything already there (insert_distribution). The batch sizes
-/// follow the rate exactly in the cumulative sense: after batch k (k = 0, 1, ...) floor(rate (k + 1) interval)
-/// clumps have been requested in total. Call insert_due(engine) after each step (or each few steps).
+/// placed in a region (box or cylinder) without overlapping anything already there (insert_distribution).
+/// The batch sizes follow the rate exactly in the cumulative sense: after batch k (k = 0, 1, ...)
+/// floor(rate (k + 1) interval) clumps have been requested in total. Call insert_due(engine) after each step
+/// (or each few steps).
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -19,8 +20,7 @@ struct RateInsertionSettings {
   double interval = 0.0;  ///< s between batches, > 0
   double start_time = 0.0;                                     ///< s, first batch
   double end_time = std::numeric_limits<double>::infinity();  ///< s, no batch after this
-  Eigen::Vector3d region_low = Eigen::Vector3d::Zero();
-  Eigen::Vector3d region_high = Eigen::Vector3d::Zero();
+  InsertionRegion region;  ///< a box or a finite cylinder (insertion_region.hpp)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, of every inserted clump
   bool random_orientation = true;
   double minimum_gap = 0.0;  ///< m
