@@ -164,6 +164,9 @@ time: {step: 1.0e-6, impact_velocity: 1.0, end: 1.0e-4, output_interval: 5.0e-5}
       {std::string(kMaterials) + "insertion:\n  - {template: bead, count: 500, region: {low: [0, 0, 0], high: [0.004, "
                                  "0.004, 0.004]}}\ntime: {step: 1.0e-6, impact_velocity: 1.0, end: 1.0e-4, output_interval: 5.0e-5}\n",
        "(insertion[0].count): got '500', expected a count the region can hold"},
+      {std::string(kMaterials) + "insertion:\n  - {template: bead, rate: 0, interval: 0.01, region: {low: [0, 0, 0], high: [0.01, "
+                                 "0.01, 0.01]}}\ntime: {step: 1.0e-6, impact_velocity: 1.0, end: 1.0e-4, output_interval: 5.0e-5}\n",
+       "(insertion[0].rate): got '0', expected a number > 0"},
       {"materials: [\n", "bad.yaml:"},
   };
   for (const Case& c : cases) {
@@ -231,11 +234,15 @@ time:
   checkpoint_interval: 0.025
 )";
 
-TEST(DemCli, RunKilledAfterACheckpointResumesBitForBit) {
-  const auto dir = make_temp_directory("dem_cli_resume");
-  const auto scene = write_file(dir, "pour.yaml", kPourScene);
+/// Runs `scene_text` to the end in DIR/reference, and again in DIR/killed killed with SIGKILL once its first checkpoint
+/// exists, then resumed; every snapshot of the two is compared with == (bit for bit, not within a tolerance).
+/// Returns DIR; `killed_state` is the checkpoint the resume started from.
+std::string expect_kill_and_resume_bit_for_bit(const std::string& stem, const std::string& scene_text, std::uint64_t total_steps,
+                                               std::size_t snapshot_count, dem::EngineState& killed_state) {
+  const auto dir = make_temp_directory(stem);
+  const auto scene = write_file(dir, "scene.yaml", scene_text);
   const auto reference = run_clumpflow("dem " + scene + " -o " + dir + "/reference --progress-interval 0");
-  ASSERT_EQ(reference.exit_status, 0) << reference.err;
+  EXPECT_EQ(reference.exit_status, 0) << reference.err;
 
   const std::string killed_dir = dir + "/killed";
   const BackgroundRun run = start_clumpflow("dem " + scene + " -o " + killed_dir + " --progress-interval 0", dir);
@@ -243,27 +250,25 @@ TEST(DemCli, RunKilledAfterACheckpointResumesBitForBit) {
   while (!fs::exists(killed_dir + "/checkpoint.h5") && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   ::kill(run.pid, SIGKILL);
-  ASSERT_EQ(wait_for(run), 128 + SIGKILL) << "the run ended before it could be killed";
+  EXPECT_EQ(wait_for(run), 128 + SIGKILL) << "the run ended before it could be killed";
   // killed part way: its checkpoint is before the end (summary.json may be a checkpoint behind, or not yet written)
-  const auto killed_state = dem_run::read_checkpoint(killed_dir + "/checkpoint.h5").state;
-  EXPECT_LT(killed_state.step_count, 12500u);
+  killed_state = dem_run::read_checkpoint(killed_dir + "/checkpoint.h5").state;
+  EXPECT_LT(killed_state.step_count, total_steps);
   if (fs::exists(killed_dir + "/summary.json")) {
     EXPECT_FALSE(read_json(killed_dir + "/summary.json")["finished"].get<bool>());
   }
-  // the checkpoint holds contacts with history, so the restart has springs to carry over
-  EXPECT_GT(killed_state.sphere_contacts.size() + killed_state.wall_contacts.size(), 10u);
   std::ofstream(killed_dir + "/checkpoint.h5.tmp.99999") << "half-written checkpoint of the killed run";
 
   const auto resumed = run_clumpflow("dem " + scene + " -o " + killed_dir + " --resume --progress-interval 0");
-  ASSERT_EQ(resumed.exit_status, 0) << resumed.err;
+  EXPECT_EQ(resumed.exit_status, 0) << resumed.err;
   EXPECT_NE(resumed.err.find("resumed from checkpoint.h5 at step"), std::string::npos) << resumed.err;
   EXPECT_FALSE(fs::exists(killed_dir + "/checkpoint.h5.tmp.99999"));
 
   const auto reference_files = snapshots_in(dir + "/reference");
   const auto resumed_files = snapshots_in(killed_dir);
-  ASSERT_EQ(reference_files.size(), 5u);
-  ASSERT_EQ(resumed_files.size(), reference_files.size());
-  for (std::size_t k = 0; k < reference_files.size(); ++k) {
+  EXPECT_EQ(reference_files.size(), snapshot_count);
+  EXPECT_EQ(resumed_files.size(), reference_files.size());
+  for (std::size_t k = 0; k < std::min(reference_files.size(), resumed_files.size()); ++k) {
     const SnapshotData a = read_snapshot(reference_files[k]);
     const SnapshotData b = read_snapshot(resumed_files[k]);
     EXPECT_EQ(a.step, b.step);
@@ -275,13 +280,69 @@ TEST(DemCli, RunKilledAfterACheckpointResumesBitForBit) {
     EXPECT_EQ(a.angular_velocity, b.angular_velocity) << reference_files[k].filename();
     EXPECT_EQ(a.sphere_position, b.sphere_position) << reference_files[k].filename();
   }
-  EXPECT_GT(dem_run::read_checkpoint(killed_dir + "/checkpoint.h5").state.sphere_contacts.size(), 20u);
   const auto summary = read_json(killed_dir + "/summary.json");
   EXPECT_TRUE(summary["finished"].get<bool>());
   EXPECT_EQ(summary["energy"]["final"], read_json(dir + "/reference/summary.json")["energy"]["final"]);
-  const auto xdmf = parse_xml_file(killed_dir + "/particles.xdmf");
+  return dir;
+}
+
+TEST(DemCli, RunKilledAfterACheckpointResumesBitForBit) {
+  dem::EngineState killed_state;
+  const std::string dir = expect_kill_and_resume_bit_for_bit("dem_cli_resume", kPourScene, 12500u, 5u, killed_state);
+  // the checkpoint held contacts with history, so the restart had springs to carry over
+  EXPECT_GT(killed_state.sphere_contacts.size() + killed_state.wall_contacts.size(), 10u);
+  EXPECT_GT(dem_run::read_checkpoint(dir + "/killed/checkpoint.h5").state.sphere_contacts.size(), 20u);
+  const auto xdmf = parse_xml_file(dir + "/killed/particles.xdmf");
   ASSERT_TRUE(xdmf.has_value());
   EXPECT_EQ(children_named(children_named(children_named(*xdmf, "Domain")[0], "Grid")[0], "Grid").size(), 5u);
+}
+
+// Beads poured at a rate into the box of kPourScene: 3000 clumps/s in batches every 4 ms from t = 0 to 0.044 s, a
+// batch of 12 each (the cumulative floor(3000 × 0.004 (k + 1)) = 12, 24, ...), 12 batches, 144 beads. Checkpoints at
+// 0.02 and 0.04 s: either has batches before and after it.
+const std::string kRatePourScene = std::string(kMaterials) + R"(walls:
+  box: {type: box, low: [0, 0, 0], high: [0.012, 0.012, 0.05], open: [z+], material: steel}
+insertion:
+  - {template: bead, count: 20, region: {low: [0, 0, 0], high: [0.012, 0.012, 0.01]}, seed: 5}
+  - template: bead
+    rate: 3000
+    interval: 0.004
+    end: 0.044
+    region: {cylinder: {axis_point: [0.006, 0.006, 0], axis_direction: [0, 0, 1], radius: 0.0055, axial_range: [0.03, 0.048]}}
+    seed: 9
+    velocity: [0, 0, -0.5]
+gravity: [0, 0, -9.81]
+contact: {rolling: epsd2}
+time:
+  step: 4.0e-6
+  impact_velocity: 1.0
+  end: 0.05
+  output_interval: 0.002
+  checkpoint_interval: 0.02
+)";
+
+// Snapshots every 2 ms: the particle count is 20 + floor(rate t_k) at the last batch time t_k <= t, the
+// batches inserted after the step that reaches their time (each batch fits: none missed).
+TEST(DemCli, RateInsertionFollowsTheRateAndResumesBitForBit) {
+  dem::EngineState killed_state;
+  const std::string dir = expect_kill_and_resume_bit_for_bit("dem_cli_rate", kRatePourScene, 12500u, 26u, killed_state);
+  EXPECT_GT(killed_state.particles.size(), 20u);   // batches before the checkpoint ...
+  EXPECT_LT(killed_state.particles.size(), 164u);  // ... and after it
+  for (const auto& file : snapshots_in(dir + "/killed")) {
+    const SnapshotData s = read_snapshot(file);
+    const auto batches = std::min<std::uint64_t>(12, static_cast<std::uint64_t>(std::floor(s.time / 0.004 + 1e-9)) + 1);
+    EXPECT_EQ(s.particle_id.size(), 20u + 12u * batches) << file.filename() << " at t = " << s.time;
+  }
+  const auto summary = read_json(dir + "/killed/summary.json");
+  ASSERT_EQ(summary["rate_insertions"].size(), 1u);
+  const auto& rate = summary["rate_insertions"][0];
+  EXPECT_EQ(rate["insertion"], 1);
+  EXPECT_EQ(rate["batches"], 12);
+  EXPECT_EQ(rate["requested"], 144);
+  EXPECT_EQ(rate["placed"], 144);
+  EXPECT_EQ(rate["missed"], 0);
+  EXPECT_EQ(summary["rate_insertions"], read_json(dir + "/reference/summary.json")["rate_insertions"]);
+  EXPECT_EQ(summary["particle_count"], 164);
 }
 
 TEST(DemCli, NonFiniteStateStopsAtOnceAndKeepsTheLastCheckpoint) {

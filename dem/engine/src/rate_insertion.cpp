@@ -18,6 +18,28 @@ RateInsertion::RateInsertion(RateInsertionSettings settings) : settings_(std::mo
                       fmt::format("a time >= start_time {}", settings_.start_time));
 }
 
+namespace {
+
+/// Clumps requested in total after `batches` batches: floor(rate × batches × interval) (cumulative rounding).
+std::size_t requested_after(const RateInsertionSettings& settings, std::size_t batches) {
+  return static_cast<std::size_t>(
+      std::floor(settings.rate * static_cast<double>(batches) * settings.interval * (1.0 + 1e-12)));
+}
+
+}  // namespace
+
+void RateInsertion::restore(const RateInsertionCounters& counters) {
+  if (counters.placed > counters.requested || counters.requested != requested_after(settings_, counters.batches))
+    throw_input_error("rate insertion", "counters",
+                      fmt::format("{} batches, {} requested, {} placed", counters.batches, counters.requested,
+                                  counters.placed),
+                      fmt::format("{} requested after {} batches and no more placed than requested",
+                                  requested_after(settings_, counters.batches), counters.batches));
+  batches_ = counters.batches;
+  requested_ = counters.requested;
+  placed_ = counters.placed;
+}
+
 double RateInsertion::next_batch_time() const {
   return settings_.start_time + static_cast<double>(batches_) * settings_.interval;
 }
@@ -25,10 +47,11 @@ double RateInsertion::next_batch_time() const {
 InsertionResult RateInsertion::insert_due(Engine& engine) {
   InsertionResult total;
   const double now = engine.time() + 0.5 * engine.settings().time_step;
-  while (next_batch_time() <= now && next_batch_time() <= settings_.end_time) {
+  // A batch at end_time is done although start + k interval may round to just above it.
+  const double end = settings_.end_time + 1e-9 * settings_.interval;
+  while (next_batch_time() <= now && next_batch_time() <= end) {
     // Cumulative rounding: after batch k, floor(rate (k + 1) interval) requested in total.
-    const auto due = static_cast<std::size_t>(
-        std::floor(settings_.rate * static_cast<double>(batches_ + 1) * settings_.interval * (1.0 + 1e-12)));
+    const std::size_t due = requested_after(settings_, batches_ + 1);
     DistributionInsertionRequest batch;
     batch.distribution = settings_.distribution;
     batch.count = due - requested_;

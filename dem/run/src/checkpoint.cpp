@@ -81,6 +81,8 @@ void write_checkpoint(const std::filesystem::path& path, const dem::EngineState&
     snapshot_time[s] = run.snapshots[s].time;
     snapshot_spheres[s] = static_cast<std::int64_t>(run.snapshots[s].sphere_count);
   }
+  std::vector<std::uint64_t> counters;
+  for (const dem::RateInsertionCounters& c : run.rate_insertions) counters.insert(counters.end(), {c.batches, c.requested, c.placed});
   const dem::EnergyReport& e = run.initial_energy;
   const std::vector<double> initial_energy = {e.translational, e.rotational, e.gravitational, e.elastic};
 
@@ -107,6 +109,8 @@ void write_checkpoint(const std::filesystem::path& path, const dem::EngineState&
     file.write("run/snapshot_time", std::span<const double>(snapshot_time));
     file.write("run/snapshot_sphere_count", std::span<const std::int64_t>(snapshot_spheres));
     file.write("run/initial_energy", std::span<const double>(initial_energy));
+    if (!counters.empty())
+      file.write("run/rate_insertion_counters", std::span<const std::uint64_t>(counters), {run.rate_insertions.size(), 3});
   });
 }
 
@@ -164,6 +168,13 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const auto energy = file.read_doubles("run/initial_energy").values;
     if (energy.size() != 4) throw std::runtime_error(fmt::format("{}: initial_energy is not 4 values", path.string()));
     run.initial_energy = {energy[0], energy[1], energy[2], energy[3]};
+    if (file.exists("run/rate_insertion_counters")) {
+      const auto counters = file.read_uint64("run/rate_insertion_counters");
+      if (counters.shape.size() != 2 || counters.shape[1] != 3)
+        throw std::runtime_error(fmt::format("{}: rate_insertion_counters is not k × 3", path.string()));
+      for (std::size_t k = 0; k < counters.shape[0]; ++k)
+        run.rate_insertions.push_back({counters.values[3 * k], counters.values[3 * k + 1], counters.values[3 * k + 2]});
+    }
     return checkpoint;
   } catch (const std::runtime_error& error) {
     throw_input_error(path.string(), "", error.what(), "a clumpflow DEM checkpoint (checkpoint.h5 of an earlier run)");

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cmath>
+#include <functional>
 #include <optional>
 
 #include "clumpflow/core/atomic_file.hpp"
@@ -33,6 +35,15 @@ std::string first_difference(const std::string& old_fingerprint, const std::stri
   return "?";
 }
 
+/// Runs `action`; an InputError from the engine is re-thrown naming the checkpoint file.
+void located_in(const std::filesystem::path& file, const std::function<void()>& action) {
+  try {
+    action();
+  } catch (const InputError& error) {
+    throw InputError(fmt::format("{}: {}", file.string(), error.what()));
+  }
+}
+
 class Session {
  public:
   Session(const RunOptions& options, std::ostream& out, std::ostream& log)
@@ -41,6 +52,7 @@ class Session {
         log_(log),
         scene_(dem_scene::read_scene(options.scene_file)),
         directory_(options.output_directory.value_or(default_output_directory(options.scene_file))),
+        rate_insertions_(dem_scene::make_rate_insertions(scene_)),
         engine_(set_up()) {}
 
   int run() {
@@ -59,6 +71,7 @@ class Session {
         failure = error.what();
         break;
       }
+      insert_due(engine_);
       const std::uint64_t step = engine_.step_count();
       if (step % scene_.run.steps_per_output == 0 || step == total) write_snapshot_now();
       if (step % scene_.run.steps_per_checkpoint == 0 || step == total) write_checkpoint_now();
@@ -77,6 +90,7 @@ class Session {
       throw_input_error("--resume", "", "--overwrite", "one of --resume (continue) and --overwrite (start again)");
     if (!options_.resume) {
       dem::Engine engine = dem_scene::build_engine(scene_);  // all input checked before anything is written
+      insert_due(engine);  // the rate insertions' batches due at t = 0
       prepare_new_run_directory(directory_, options_.overwrite);
       record_.scene_fingerprint = dem_scene::physics_fingerprint(scene_);
       record_.initial_energy = engine.energy();
@@ -94,10 +108,32 @@ class Session {
                         "time.checkpoint_interval may change on --resume)");
     dem::Engine engine = dem_scene::build_empty_engine(scene_);
     engine.restore_state(checkpoint.state);
+    if (checkpoint.run.rate_insertions.size() != rate_insertions_.size())
+      throw_input_error(path.string(), "run/rate_insertion_counters",
+                        fmt::format("{} rate insertions", checkpoint.run.rate_insertions.size()),
+                        fmt::format("the {} of the scene", rate_insertions_.size()));
+    for (std::size_t k = 0; k < rate_insertions_.size(); ++k)
+      located_in(path, [&] { rate_insertions_[k].restore(checkpoint.run.rate_insertions[k]); });
     record_ = std::move(checkpoint.run);
     checkpoint_step_ = checkpoint.state.step_count;
     clean_for_resume(directory_, record_.snapshots.size());
     return engine;
+  }
+
+  /// Every rate insertion's batches due now; then the engine is prepared (sphere arrays, lists and the forces of
+  /// the state with the new clumps), so that snapshots and checkpoints see the state the next step starts from.
+  void insert_due(dem::Engine& engine) {
+    bool placed = false;
+    for (std::size_t k = 0; k < rate_insertions_.size(); ++k) {
+      dem::RateInsertion& insertion = rate_insertions_[k];
+      const std::size_t missed = insertion.missed();
+      placed = !insertion.insert_due(engine).ids.empty() || placed;
+      if (insertion.missed() > missed)
+        log_ << fmt::format("clumpflow: warning: insertion[{}] at t = {:.6g} s: {} clumps found no place in the region "
+                            "({} missed so far)\n",
+                            scene_.rate_insertions[k].index, engine.time(), insertion.missed() - missed, insertion.missed());
+    }
+    if (placed) engine.prepare();
   }
 
   double wall_seconds() const {
@@ -112,6 +148,14 @@ class Session {
     log_ << fmt::format("  built: {} materials, {} templates, {} walls, {} particles with {} spheres (no fluid)\n",
                         scene_.materials.size(), engine_.templates().size(), engine_.walls().size(),
                         engine_.particles().size(), engine_.spheres().size());
+    for (std::size_t k = 0; k < rate_insertions_.size(); ++k) {
+      const dem::RateInsertionSettings& r = rate_insertions_[k].settings();
+      log_ << fmt::format("  insertion[{}] ({}): {:.6g} clumps/s, a batch every {:.6g} s from t = {:.6g} s{}; {} batches "
+                          "done ({} of {} clumps placed)\n",
+                          scene_.rate_insertions[k].index, scene_.rate_insertions[k].template_name, r.rate, r.interval,
+                          r.start_time, std::isfinite(r.end_time) ? fmt::format(" to {:.6g} s", r.end_time) : "",
+                          rate_insertions_[k].batches(), rate_insertions_[k].placed(), rate_insertions_[k].requested());
+    }
     log_ << "  " << dem::describe(run.time_step_report) << '\n';
     if (!run.within_time_step_limits)
       log_ << "clumpflow: warning: the time step is above the limits; running because time.force is true\n";
@@ -134,14 +178,16 @@ class Session {
   void write_checkpoint_now() {
     RunRecord record = record_;
     record.wall_seconds = wall_seconds();
+    record.rate_insertions.clear();
+    for (const dem::RateInsertion& insertion : rate_insertions_) record.rate_insertions.push_back(insertion.counters());
     write_checkpoint(directory_ / "checkpoint.h5", engine_.export_state(), record);
     checkpoint_step_ = engine_.step_count();
     write_summary(engine_.step_count() >= scene_.run.total_steps, std::nullopt);
   }
 
   void write_summary(bool finished, const std::optional<std::string>& failure) {
-    const SummaryInput input{scene_, engine_, record_, directory_, options_.version, wall_seconds(), checkpoint_step_,
-                             finished, failure};
+    const SummaryInput input{scene_,   engine_, record_, directory_, options_.version, wall_seconds(), checkpoint_step_,
+                             finished, failure, &rate_insertions_};
     write_text_atomically(directory_ / "summary.json", make_summary(input).dump(2) + "\n");
   }
 
@@ -175,6 +221,7 @@ class Session {
   std::ostream& log_;
   dem_scene::Scene scene_;
   std::filesystem::path directory_;
+  std::vector<dem::RateInsertion> rate_insertions_;  // before engine_: set_up() uses them
   RunRecord record_;
   std::optional<std::uint64_t> checkpoint_step_;
   Clock::time_point start_ = Clock::now();

@@ -1,5 +1,7 @@
 #include "clumpflow/dem_run/summary.hpp"
 
+#include <cmath>
+
 #include "clumpflow/dem_run/snapshot.hpp"
 
 namespace clumpflow::dem_run {
@@ -64,6 +66,20 @@ nlohmann::json make_summary(const SummaryInput& input) {
                            {"angular_about_origin", vector_json(engine.angular_momentum())}};
     summary["contacts"] = {{"sphere_sphere", engine.sphere_contact_count()}, {"sphere_wall", engine.wall_contact_count()}};
   }
+  nlohmann::json rate_insertions = nlohmann::json::array();
+  for (std::size_t k = 0; input.rate_insertions && k < input.rate_insertions->size(); ++k) {
+    const dem::RateInsertion& insertion = (*input.rate_insertions)[k];
+    const dem_scene::RateInsertionEntry& entry = input.scene.rate_insertions.at(k);
+    const double end = insertion.settings().end_time;
+    rate_insertions.push_back({{"insertion", entry.index}, {"templates", entry.template_name},
+                               {"rate", insertion.settings().rate}, {"interval", insertion.settings().interval},
+                               {"start", insertion.settings().start_time},
+                               {"end", std::isfinite(end) ? nlohmann::json(end) : nlohmann::json()},
+                               {"batches", insertion.batches()}, {"requested", insertion.requested()},
+                               {"placed", insertion.placed()}, {"missed", insertion.missed()},
+                               {"next_batch_time", insertion.next_batch_time()}});
+  }
+  summary["rate_insertions"] = rate_insertions;
   summary["snapshot_count"] = input.record.snapshots.size();
   summary["last_snapshot"] = input.record.snapshots.empty() ? nlohmann::json()
                                                             : nlohmann::json(snapshot_file_name(input.record.snapshots.size() - 1));

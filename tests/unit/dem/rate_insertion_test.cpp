@@ -93,3 +93,46 @@ TEST(RateInsertion, DistributionDrawsTemplatesByNumberFraction) {
   bad.interval = 1.0;
   EXPECT_THROW(RateInsertion{bad}, clumpflow::InputError);
 }
+
+// A run restarted between batches from the engine state and the counters alone places the same clumps as the run
+// that went on: batch k draws from seed + k in the engine as it then is, so there is no other random state.
+TEST(RateInsertion, CountersAndEngineStateAloneContinueTheBatchesBitForBit) {
+  Bin first = make_bin(0.04), second = make_bin(0.04);
+  RateInsertionSettings settings;
+  settings.distribution = {{first.sizes[0], 0.5}, {first.sizes[2], 0.5}};
+  settings.rate = 2500.0;
+  settings.interval = 2e-3;  // 5 per batch
+  settings.region = BoxRegion{Eigen::Vector3d(0, 0, 0.04), Eigen::Vector3d(0.04, 0.04, 0.08)};
+  settings.velocity = Eigen::Vector3d(0, 0, -1.0);
+  RateInsertion going_on(settings);
+  for (int k = 0; k < 1000; ++k) {  // 10 ms: batches at 0, 2, ..., 8 ms
+    going_on.insert_due(*first.engine);
+    first.engine->step();
+  }
+  const RateInsertionCounters counters = going_on.counters();
+  EXPECT_EQ(counters.batches, 5u);
+  EXPECT_EQ(counters.requested, 25u);
+  EXPECT_EQ(counters.placed, 25u);
+  second.engine->restore_state(first.engine->export_state());
+  RateInsertion restarted(settings);
+  restarted.restore(counters);
+  for (int k = 0; k < 2000; ++k) {
+    going_on.insert_due(*first.engine);
+    restarted.insert_due(*second.engine);
+    first.engine->step();
+    second.engine->step();
+  }
+  ASSERT_EQ(going_on.counters().batches, 15u);
+  EXPECT_EQ(restarted.counters().placed, going_on.counters().placed);
+  const Particles& a = first.engine->particles();
+  const Particles& b = second.engine->particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.id[i], b.id[i]);
+    EXPECT_EQ(a.position[i], b.position[i]) << i;  // bit for bit
+    EXPECT_EQ(a.velocity[i], b.velocity[i]) << i;
+  }
+  RateInsertion wrong(settings);
+  EXPECT_THROW(wrong.restore({5, 24, 24}), clumpflow::InputError);  // 25 are requested after 5 batches
+  EXPECT_THROW(wrong.restore({5, 25, 26}), clumpflow::InputError);
+}

@@ -290,6 +290,70 @@ TEST(SceneReader, CylinderRegionIsReadAndRefusedWhereItCannotHoldTheClump) {
   EXPECT_NE(error_of(scene_with(box, "region: [0, 0, 0]")).find("(insertion[0].region): got '"), std::string::npos);
 }
 
+// An entry with `rate` instead of `count` is a rate insertion (batches during the run, none at build time);
+// `templates:` draws by number fraction.
+TEST(SceneReader, RateInsertionsAreReadAndBadValuesRefused) {
+  const std::string count = "  - template: pair\n    count: 5\n";
+  const std::string rated = "  - templates: [{name: bead, fraction: 3}, {name: pair, fraction: 1}]\n    rate: 2000\n"
+                            "    interval: 0.004\n    start: 0.002\n    end: 0.008\n";
+  const Scene scene = read_scene(write_scene(scene_with(count, rated)));
+  ASSERT_EQ(scene.insertions.size(), 1u);
+  ASSERT_EQ(scene.rate_insertions.size(), 1u);
+  const RateInsertionEntry& entry = scene.rate_insertions[0];
+  EXPECT_EQ(entry.index, 1u);
+  EXPECT_EQ(entry.template_name, "bead, pair");
+  EXPECT_EQ(entry.settings.rate, 2000.0);
+  EXPECT_EQ(entry.settings.interval, 0.004);
+  EXPECT_EQ(entry.settings.start_time, 0.002);
+  EXPECT_EQ(entry.settings.end_time, 0.008);
+  ASSERT_EQ(entry.settings.distribution.size(), 2u);
+  EXPECT_EQ(entry.settings.distribution[1].template_index, 1u);
+  EXPECT_EQ(entry.settings.distribution[0].number_fraction, 3.0);
+  EXPECT_FALSE(entry.settings.random_orientation);  // the entry's other keys are kept
+  EXPECT_EQ(std::get<dem::BoxRegion>(entry.settings.region).low, Eigen::Vector3d(0, 0, 0.03));
+  EXPECT_EQ(build_engine(scene).particles().size(), 20u);  // only the count insertion at build time
+  EXPECT_TRUE(std::isinf(read_scene(write_scene(scene_with(count, "  - template: pair\n    rate: 10\n    interval: 0.1\n")))
+                             .rate_insertions[0].settings.end_time));  // default: until the run ends
+
+  const auto refusal = [&](const std::string& entry_text) { return error_of(scene_with(count, entry_text)); };
+  const std::string pair = "  - template: pair\n";
+  EXPECT_NE(refusal(pair + "    rate: 0\n    interval: 0.1\n").find("(insertion[1].rate): got '0', expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    rate: -5\n    interval: 0.1\n").find("(insertion[1].rate): got '-5', expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0\n").find("(insertion[1].interval): got '0', expected a number > 0"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    rate: 10\n").find("expected the key 'insertion[1].interval'"), std::string::npos);
+  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0.1\n    start: 0.5\n    end: 0.2\n")
+                .find("(insertion[1].end): got '0.2', expected an end time >= start (0.5 s)"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0.1\n    start: -1\n").find("(insertion[1].start): got '-1', expected a number >= 0"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    count: 5\n    rate: 10\n    interval: 0.1\n").find("(insertion[1].rate): got '10', expected no 'rate' beside 'count'"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair + "    count: 5\n    interval: 0.1\n").find("(insertion[1].interval): got '0.1', expected no 'interval' with 'count'"),
+            std::string::npos);
+  EXPECT_NE(refusal(pair).find("(insertion[1]): got 'no 'count' or 'rate'', expected the key 'count'"), std::string::npos);
+  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 1}, {name: ball, fraction: 1}]\n    rate: 10\n    interval: 0.1\n")
+                .find("(insertion[1].templates[1].name): got 'ball', expected a template defined under templates"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: -1}]\n    rate: 10\n    interval: 0.1\n")
+                .find("(insertion[1].templates[0].fraction): got '-1', expected a number >= 0"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 0}]\n    count: 5\n").find("(insertion[1].templates): got '"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 1}, {name: bead, fraction: 2}]\n    count: 5\n")
+                .find("(insertion[1].templates[1].name): got 'bead', expected each template once"),
+            std::string::npos);
+  EXPECT_NE(refusal("  - template: bead\n    templates: [{name: bead, fraction: 1}]\n    count: 5\n")
+                .find("(insertion[1].templates): got '"),
+            std::string::npos);
+  // a distribution at t = 0: both templates placed, in one request
+  const dem::Engine mixed = build_engine(read_scene(write_scene(
+      scene_with(count, "  - templates: [{name: bead, fraction: 1}, {name: pair, fraction: 1}]\n    count: 6\n"))));
+  EXPECT_EQ(mixed.particles().size(), 26u);
+}
+
 TEST(SceneReader, AFullRegionIsRefusedAtTheCount) {
   // 2 mm beads in a 4 mm cube: at most 8 fit on a simple cubic lattice, far fewer by random sequential addition
   const std::string message = error_of(scene_with("count: 20\n    region: {low: [0, 0, 0.01], high: [0.02, 0.02, 0.06]}",

@@ -19,13 +19,21 @@ struct RateInsertionSettings {
   double rate = 0.0;      ///< clumps per second, > 0
   double interval = 0.0;  ///< s between batches, > 0
   double start_time = 0.0;                                     ///< s, first batch
-  double end_time = std::numeric_limits<double>::infinity();  ///< s, no batch after this
+  double end_time = std::numeric_limits<double>::infinity();  ///< s, no batch after this (a batch at it is done)
   InsertionRegion region;  ///< a box or a finite cylinder (insertion_region.hpp)
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< m/s, of every inserted clump
   bool random_orientation = true;
   double minimum_gap = 0.0;  ///< m
   std::uint64_t seed = 1;    ///< batch k uses seed + k
   std::size_t attempts_per_clump = 1000;
+};
+
+/// The whole state of a RateInsertion between batches: batch k draws with seed + k in the engine as it then
+/// is, so these counters (with the engine state) let a restarted run place the same clumps (checkpoints).
+struct RateInsertionCounters {
+  std::size_t batches = 0;    ///< batches done
+  std::size_t requested = 0;  ///< clumps asked for so far
+  std::size_t placed = 0;     ///< clumps placed so far (<= requested)
 };
 
 class RateInsertion {
@@ -44,6 +52,10 @@ class RateInsertion {
   [[nodiscard]] std::size_t missed() const { return requested_ - placed_; }
   [[nodiscard]] double next_batch_time() const;
   [[nodiscard]] const RateInsertionSettings& settings() const { return settings_; }
+  [[nodiscard]] RateInsertionCounters counters() const { return {batches_, requested_, placed_}; }
+  /// Continues from the counters of an earlier run. Throws InputError when placed > requested, or requested is
+  /// not floor(rate batches interval), the count batch `batches` − 1 ends with (counters of another insertion).
+  void restore(const RateInsertionCounters& counters);
 
  private:
   RateInsertionSettings settings_;

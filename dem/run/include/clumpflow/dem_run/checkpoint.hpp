@@ -7,14 +7,17 @@
 /// /particles/{id (uint64), template (int64), position, orientation (w x y z), velocity, angular_momentum,
 /// angular_velocity, force, torque}; /contacts/{spheres,walls}/{first, second (uint64), tangential_displacement,
 /// rolling_torque}; /run/{snapshot_step (uint64), snapshot_time, snapshot_sphere_count (int64), initial_energy
-/// (translational, rotational, gravitational, elastic)}. Every double is stored as an IEEE binary64, bit for bit.
-/// No random-number state: insertion happens once, at t = 0, and is never redone on resume.
+/// (translational, rotational, gravitational, elastic), rate_insertion_counters (uint64, one row of batches,
+/// requested, placed per rate insertion; absent when the scene has none)}. Every double is stored as an IEEE
+/// binary64, bit for bit. No random-number state: the insertions at t = 0 are never redone on resume, and a rate
+/// insertion's batch k draws from seed + k, so its counters are its whole state.
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "clumpflow/dem/engine.hpp"
+#include "clumpflow/dem/rate_insertion.hpp"
 
 namespace clumpflow::dem_run {
 
@@ -30,6 +33,7 @@ struct RunRecord {
   std::vector<SnapshotRecord> snapshots;  ///< index k is particles_<k>.h5
   double wall_seconds = 0.0;              ///< spent in earlier sessions of this run
   dem::EnergyReport initial_energy;
+  std::vector<dem::RateInsertionCounters> rate_insertions;  ///< in the scene's order of rate insertions
 };
 
 struct Checkpoint {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "clumpflow/dem/engine.hpp"
+#include "clumpflow/dem/rate_insertion.hpp"
 #include "clumpflow/dem_run/checkpoint.hpp"
 #include "clumpflow/dem_scene/scene.hpp"
 
@@ -22,6 +23,7 @@ struct SummaryInput {
   std::optional<std::uint64_t> checkpoint_step;  ///< of the last checkpoint written, if any
   bool finished = false;                 ///< reached the end time
   std::optional<std::string> failure;    ///< why the run stopped early (non-finite state)
+  const std::vector<dem::RateInsertion>* rate_insertions = nullptr;  ///< the scene's, with their counters
 };
 
 [[nodiscard]] nlohmann::json make_summary(const SummaryInput& input);

@@ -13,15 +13,25 @@
 #include "clumpflow/dem/engine.hpp"
 #include "clumpflow/dem/insertion.hpp"
 #include "clumpflow/dem/material.hpp"
+#include "clumpflow/dem/rate_insertion.hpp"
 #include "clumpflow/dem/time_step.hpp"
 
 namespace clumpflow::dem_scene {
 
-/// One `insertion:` entry: an InsertionRequest and where it was written (for "only n placed" errors).
+/// One `insertion:` entry with a `count`: placed at t = 0. `request` holds every setting (its template_index is
+/// the first template of `distribution`), `distribution` the templates and number fractions (one: fraction 1).
 struct Insertion {
-  std::string template_name;
+  std::string template_name;  ///< the template, or the names of `templates:` joined by ", "
   dem::InsertionRequest request;
+  std::vector<dem::TemplateFraction> distribution;
   std::string count_location;  ///< "<file>:<line>:<col> (insertion[k].count)"
+};
+
+/// One `insertion:` entry with a `rate`: batches during the run (dem::RateInsertion).
+struct RateInsertionEntry {
+  std::string template_name;  ///< as Insertion::template_name
+  std::size_t index = 0;      ///< k of insertion[k]
+  dem::RateInsertionSettings settings;
 };
 
 /// The `time:` block, resolved to whole numbers of steps.
@@ -44,7 +54,8 @@ struct Scene {
   std::vector<dem::ClumpTemplate> templates;  ///< index = template index of the engine
   std::vector<std::string> template_sources;  ///< "sphere, diameter 0.002 m" or the clump file path
   std::vector<dem::Wall> walls;
-  std::vector<Insertion> insertions;
+  std::vector<Insertion> insertions;                ///< at t = 0, in list order
+  std::vector<RateInsertionEntry> rate_insertions;  ///< during the run, in list order
   dem::EngineSettings settings;  ///< gravity, contact settings, skin, time step
   RunControl run;
   nlohmann::json echo;  ///< the scene file as JSON (inputs echoed into summary.json)
@@ -57,9 +68,12 @@ struct Scene {
 /// The engine with the scene's materials, templates and walls, and no particles.
 [[nodiscard]] dem::Engine build_empty_engine(const Scene& scene);
 
-/// build_empty_engine() plus every insertion. Throws InputError (at the insertion's count) when a region
-/// cannot hold the requested number of clumps.
+/// build_empty_engine() plus every insertion at t = 0 (not the rate insertions' batches). Throws InputError (at
+/// the insertion's count) when a region cannot hold the requested number of clumps.
 [[nodiscard]] dem::Engine build_engine(const Scene& scene);
+
+/// The scene's rate insertions, none done yet (the run loop calls insert_due after each step, and once at t = 0).
+[[nodiscard]] std::vector<dem::RateInsertion> make_rate_insertions(const Scene& scene);
 
 /// What must not change between a run and its --resume: the scene echo without the run-length keys
 /// (time.end, time.output_interval, time.checkpoint_interval), plus each template's sphere count and mass
