@@ -93,8 +93,8 @@ void Engine::update_wall_candidates() {
 void Engine::add_wall_contact(std::size_t candidate, std::size_t w, bool update_history) {
   const std::uint32_t s = wall_candidates_[w][candidate];
   const WallPose& pose = wall_poses_[w];
-  const WallProximity proximity = wall_proximity(walls_[w].shape, pose.to_reference(spheres_.position[s]));
   const double radius = spheres_.radius[s];
+  const WallProximity proximity = wall_contact(walls_[w].shape, pose.to_reference(spheres_.position[s]), radius);
   std::uint8_t& touching = wall_candidate_touching_[w][candidate];
   if (!proximity.applicable || proximity.distance >= radius) {
     if (touching) {  // not touching in this pass: forgotten (LIGGGHTS surfacesClose)

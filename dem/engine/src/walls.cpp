@@ -53,15 +53,18 @@ WallProximity cylinder_proximity(const CylinderWall& cylinder, const Eigen::Vect
   return result;
 }
 
+/// The closest point of a cone's meridional segment to a point of the meridional plane.
+struct MeridionalContact {
+  bool applicable = false;  ///< false behind a rim
+  double distance = 0.0;    ///< m, positive on the particle side
+  Eigen::Vector2d normal = Eigen::Vector2d(0.0, 1.0);  ///< (radial, axial), from the surface towards the point
+  double foot_radius = 0.0;  ///< m, the radius of the closest point (0: the apex)
+};
+
 // In the meridional half-plane (ρ, u) the frustum is the segment A = (R_min, u_min) to B = (R_max, u_max);
-// the closest point of the segment (rims included) gives distance and normal.
-WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre) {
-  WallProximity result;
-  const Eigen::Vector3d relative = centre - cone.axis_point;
-  const double axial = relative.dot(cone.axis_direction);
-  const Eigen::Vector3d radial = relative - axial * cone.axis_direction;
-  const double rho = radial.norm();
-  const Eigen::Vector3d outward = rho > 0.0 ? Eigen::Vector3d(radial / rho) : any_perpendicular(cone.axis_direction);
+// the closest point of the segment (rims included) gives distance and normal. ρ < 0 is the opposite half-plane.
+MeridionalContact meridional_contact(const ConeWall& cone, double rho, double axial) {
+  MeridionalContact result;
   const Eigen::Vector2d a(cone.radius_at_min, cone.axial_min);
   const Eigen::Vector2d d(cone.radius_at_max - cone.radius_at_min, cone.axial_max - cone.axial_min);
   const Eigen::Vector2d q(rho, axial);
@@ -72,17 +75,84 @@ WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre
   const Eigen::Vector2d foot = a + std::clamp(t, 0.0, 1.0) * d;
   const Eigen::Vector2d offset = q - foot;
   const double signed_distance = offset.dot(side);
-  Eigen::Vector2d normal_2d = side;
+  result.normal = side;
+  result.foot_radius = foot.x();
   if (t > 0.0 && t < 1.0) {
     result.distance = signed_distance;
   } else {
     // Beyond a rim: the rim circle is the closest feature, reachable from the particle side only.
     if (signed_distance < 0.0) return result;
     result.distance = offset.norm();
-    if (result.distance > 0.0) normal_2d = offset / result.distance;
+    if (result.distance > 0.0) result.normal = offset / result.distance;
   }
   result.applicable = true;
-  result.normal = normal_2d.x() * outward + normal_2d.y() * cone.axis_direction;
+  return result;
+}
+
+/// The axial coordinate, the distance from the axis and the outward radial unit vector of a point (any
+/// perpendicular on the axis).
+struct CylindricalCoordinates {
+  double axial = 0.0;
+  double rho = 0.0;
+  Eigen::Vector3d outward;
+};
+
+CylindricalCoordinates cylindrical(const ConeWall& cone, const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d relative = centre - cone.axis_point;
+  const double axial = relative.dot(cone.axis_direction);
+  const Eigen::Vector3d radial = relative - axial * cone.axis_direction;
+  const double rho = radial.norm();
+  return {axial, rho, rho > 0.0 ? Eigen::Vector3d(radial / rho) : any_perpendicular(cone.axis_direction)};
+}
+
+WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre) {
+  const CylindricalCoordinates c = cylindrical(cone, centre);
+  const MeridionalContact m = meridional_contact(cone, c.rho, c.axial);
+  WallProximity result;
+  if (!m.applicable) return result;
+  result.applicable = true;
+  result.distance = m.distance;
+  result.normal = m.normal.x() * c.outward + m.normal.y() * cone.axis_direction;
+  return result;
+}
+
+// A sphere that touches the cone on both sides of the meridional plane through its centre spans the cone all round:
+// it plugs the orifice (touching the rim circle all round) or sits in the cone (touching the face on a circle), and
+// every point of that circle is (nearly) equally close, so no single closest point is the contact. In the meridional
+// section the circle is two points, the near one N (on the centre's side) and the far one F (on the other side of the
+// axis), as a groove's two flanks; the sphere touches the whole circle exactly when it touches F (the farthest point
+// of a rim circle). The contact is their two Hertz point forces added, F_H(δ) n with F_H = 4/3 E* √r δ^{3/2}, as one
+// contact along the resultant n = (δ_N^{3/2} n_N + δ_F^{3/2} n_F)/|·| with the overlap δ = |δ_N^{3/2} n_N + δ_F^{3/2}
+// n_F|^{2/3} that gives it the same force (E* cancels; docs/dem.md sec. 6):
+//  - on the axis δ_N = δ_F and the radial parts cancel exactly: a purely axial force, 2 F_H(δ_N) cos β (β the angle
+//    of n_N from the axis);
+//  - at ρ off the axis the near point's overlap grows and the far one's shrinks, δ_N,F ≈ δ_0 ± ρ a/d_0 at a rim of
+//    radius a (d_0 = r − δ_0): the radial force is −k ρ with k = 4/3 E* √r (2 δ_0^{1/2}/d_0²)(3/2 a² − u² δ_0/d_0)
+//    (u the centre's height above the rim), a restoring force for δ_0 < 3 a² d_0/(2 u²), i.e. any real contact;
+//  - when F leaves contact (δ_F → 0) it becomes the single closest-point contact continuously.
+WallProximity cone_contact(const ConeWall& cone, const Eigen::Vector3d& centre, double radius) {
+  const CylindricalCoordinates c = cylindrical(cone, centre);
+  const MeridionalContact near = meridional_contact(cone, c.rho, c.axial);
+  WallProximity result;
+  if (!near.applicable) return result;
+  result.applicable = true;
+  result.distance = near.distance;
+  result.normal = near.normal.x() * c.outward + near.normal.y() * cone.axis_direction;
+  if (near.distance >= radius || !(near.foot_radius > 0.0)) return result;  // not touching, or at the apex
+  const MeridionalContact far = meridional_contact(cone, -c.rho, c.axial);
+  if (!far.applicable || !(far.distance > 0.0) || far.distance >= radius || !(far.foot_radius > 0.0)) return result;
+  const double near_weight = std::pow(radius - near.distance, 1.5);
+  const double far_weight = std::pow(radius - far.distance, 1.5);
+  // The far point's radial axis is −outward.
+  const double radial = near_weight * near.normal.x() - far_weight * far.normal.x();
+  const double along = near_weight * near.normal.y() + far_weight * far.normal.y();
+  const double magnitude = std::hypot(radial, along);
+  if (!(magnitude > 0.0)) {  // the two forces cancel (a sphere pinched across a cylinder-like cone): no net force
+    result.distance = radius;
+    return result;
+  }
+  result.distance = radius - std::pow(magnitude, 2.0 / 3.0);
+  result.normal = (radial / magnitude) * c.outward + (along / magnitude) * cone.axis_direction;
   return result;
 }
 
@@ -115,6 +185,11 @@ WallProximity wall_proximity(const WallShape& shape, const Eigen::Vector3d& cent
         else return mesh_proximity(s, centre);
       },
       shape);
+}
+
+WallProximity wall_contact(const WallShape& shape, const Eigen::Vector3d& centre, double radius) {
+  if (const auto* cone = std::get_if<ConeWall>(&shape)) return cone_contact(*cone, centre, radius);
+  return wall_proximity(shape, centre);
 }
 
 WallProximity wall_proximity(const Wall& wall, const Eigen::Vector3d& centre, double time) {

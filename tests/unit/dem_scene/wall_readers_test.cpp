@@ -180,14 +180,16 @@ TEST(WallReaders, SphereLargerThanTheOrificeRestsInTheConeAtTheRingHeight) {
   }
   const Eigen::Vector3d x = engine.particles().position[0];
   EXPECT_GT(lowest, ring_height - 5e-5) << "passed into the orifice";
-  // One closest-point contact at a time carries the weight: normal force N = √2 m g on the 45° face, Hertz
-  // overlap δ = (3N/(4 E* √R))^(2/3) along the normal, so the centre sinks √2 δ below the touching height
-  // (0.72 µm); the tolerance is the residual jitter about the axis.
+  // The ring contact (docs/dem.md sec. 6): the touching circle on the face is the two meridional points, each a
+  // Hertz contact along the 45° face normal, so 2 N cos 45° = m g, N = m g/√2, overlap δ = (3N/(4 E* √R))^(2/3)
+  // along the normal; the centre sinks √2 δ below the touching height (0.45 µm; one closest-point contact carrying
+  // all the weight, N = √2 m g, sank 0.72 µm and stayed on the axis only to 30 µm). Measured: 3e-18 m off
+  // that height and 2e-19 m off the axis; 1e-10 m is asserted for both.
   const double mass = 2500.0 * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
   const double modulus = 5.0e7 / (1.0 - 0.25 * 0.25);  // E* against a rigid wall
-  const double overlap = std::pow(3.0 * std::numbers::sqrt2 * mass * 9.81 / (4.0 * modulus * std::sqrt(radius)), 2.0 / 3.0);
-  EXPECT_NEAR(x.z(), ring_height - std::numbers::sqrt2 * overlap, 1e-7);
-  EXPECT_LT(std::hypot(x.x(), x.y()), 3e-5);  // on the axis
+  const double overlap = std::pow(3.0 * mass * 9.81 / (std::numbers::sqrt2 * 4.0 * modulus * std::sqrt(radius)), 2.0 / 3.0);
+  EXPECT_NEAR(x.z(), ring_height - std::numbers::sqrt2 * overlap, 1e-10);
+  EXPECT_LT(std::hypot(x.x(), x.y()), 1e-10);  // on the axis
   EXPECT_LT(engine.particles().velocity[0].norm(), 1e-3);
 }
 

@@ -116,6 +116,11 @@ struct WallProximity {
 
 /// Proximity to the wall as placed at time 0 (for a mesh: the closest point of the whole surface).
 [[nodiscard]] WallProximity wall_proximity(const WallShape& shape, const Eigen::Vector3d& centre);
+/// The contact of a sphere (centre, radius) with the wall as placed at time 0: wall_proximity, except for a sphere
+/// that touches a cone on both sides of the axis (plugging its orifice, or sitting in it on a circle), which gets
+/// the ring contact: one contact along the resultant of the two meridional points' Hertz forces, with the overlap
+/// r − distance that gives that force (walls.cpp, docs/dem.md sec. 6). Used by the engine's force pass.
+[[nodiscard]] WallProximity wall_contact(const WallShape& shape, const Eigen::Vector3d& centre, double radius);
 /// Proximity to a (possibly moving) wall at `time`; the normal is in the world frame.
 [[nodiscard]] WallProximity wall_proximity(const Wall& wall, const Eigen::Vector3d& centre, double time);
 
