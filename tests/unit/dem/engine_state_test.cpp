@@ -19,8 +19,7 @@ Engine make_bed() {
   for (const Wall& wall : make_box({0, 0, 0}, {0.006, 0.006, 0.02}, 1)) engine.add_wall(wall);
   InsertionRequest request;
   request.count = 40;
-  request.region_low = {0, 0, 0};
-  request.region_high = {0.006, 0.006, 0.008};
+  request.region = BoxRegion{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.006, 0.006, 0.008)};
   request.velocity = {0.05, -0.03, -0.5};
   request.seed = 3;
   const InsertionResult inserted = insert_random(engine, request);
@@ -86,8 +85,7 @@ Engine make_sphere_bed() {
   for (const Wall& wall : make_box({0, 0, 0}, {0.006, 0.006, 0.02}, 1)) engine.add_wall(wall);
   InsertionRequest request;
   request.count = 80;
-  request.region_low = {0, 0, 0};
-  request.region_high = {0.006, 0.006, 0.008};
+  request.region = BoxRegion{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.006, 0.006, 0.008)};
   request.seed = 5;
   EXPECT_TRUE(insert_random(engine, request).complete(request));
   std::mt19937_64 random(13);
