@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -66,7 +67,7 @@ class Session {
     std::optional<std::string> failure;
     while (engine_.step_count() < total) {
       try {
-        engine_.step();
+        engine_.run(steps_to_next_event(total));
       } catch (const dem::NonFiniteStateError& error) {
         failure = error.what();
         break;
@@ -122,6 +123,24 @@ class Session {
 
   /// Every rate insertion's batches due now; then the engine is prepared (sphere arrays, lists and the forces of
   /// the state with the new clumps), so that snapshots and checkpoints see the state the next step starts from.
+  // Steps the engine may take in one run() (bit for bit single steps, one kick pass fewer per step): up to the next
+  // snapshot, checkpoint or end, at most kStepsPerRun (progress stays fresh), and stopping a step short of a rate
+  // insertion's next batch so that insert_due sees every step where one can fall due.
+  std::uint64_t steps_to_next_event(std::uint64_t total) const {
+    constexpr std::uint64_t kStepsPerRun = 100;
+    const std::uint64_t step = engine_.step_count();
+    const auto to_multiple = [step](std::uint64_t every) { return every - step % every; };
+    std::uint64_t steps = std::min({kStepsPerRun, total - step, to_multiple(scene_.run.steps_per_output),
+                                    to_multiple(scene_.run.steps_per_checkpoint)});
+    const double h = engine_.settings().time_step;
+    for (const dem::RateInsertion& insertion : rate_insertions_) {
+      if (insertion.next_batch_time() > insertion.settings().end_time + insertion.settings().interval) continue;  // done
+      const double ahead = std::floor((insertion.next_batch_time() - engine_.time()) / h) - 1.0;
+      steps = std::min(steps, ahead >= 1.0 ? static_cast<std::uint64_t>(std::min(ahead, 1e18)) : std::uint64_t{1});
+    }
+    return std::max<std::uint64_t>(steps, 1);
+  }
+
   void insert_due(dem::Engine& engine) {
     bool placed = false;
     for (std::size_t k = 0; k < rate_insertions_.size(); ++k) {
