@@ -21,7 +21,8 @@ BodyGrid make_body_grid(const IbmScene& scene, const PlacedBody& body) {
   const char* names[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
-    const double low = body.extent_low[a] - margin, high = body.extent_high[a] + margin;
+    // the stream runs along +x in the solver frame: the wake block extends the uniform box downstream only
+    const double low = body.extent_low[a] - margin, high = body.extent_high[a] + margin + (a == 0 ? domain.wake : 0.0);
     const double cells = std::ceil((high - low) / h - 1e-9);  // whole cells, so h is the same on every axis
     const double middle = 0.5 * (low + high);
     const double begin = middle - 0.5 * cells * h, end = middle + 0.5 * cells * h;

@@ -81,11 +81,12 @@ void read_flow(const SceneNode& node, IbmScene& scene) {
 }
 
 void read_domain(const SceneNode& node, IbmDomainSpec& domain) {
-  node.allow_only({"upstream", "downstream", "lateral", "margin", "stretch_ratio", "lateral_boundary"});
+  node.allow_only({"upstream", "downstream", "lateral", "margin", "wake", "stretch_ratio", "lateral_boundary"});
   domain.upstream = node.positive_or("upstream", domain.upstream);
   domain.downstream = node.positive_or("downstream", domain.downstream);
   domain.lateral = node.positive_or("lateral", domain.lateral);
   if (const auto margin = node.optional("margin")) domain.margin = margin->as_non_negative();
+  if (const auto wake = node.optional("wake")) domain.wake = wake->as_non_negative();
   if (const auto ratio = node.optional("stretch_ratio")) domain.stretch_ratio = ratio->as_number_in(1.0, 1.5);
   if (const auto lateral = node.optional("lateral_boundary")) domain.periodic_lateral = lateral->as_choice({"free_slip", "periodic"}) == "periodic";
 }

@@ -33,7 +33,7 @@ nlohmann::ordered_json scene_echo(const IbmScene& scene) {
               {"angle_degrees", scene.angle_degrees},
               {"resolution_dv_over_h", scene.resolution},
               {"domain", {{"upstream", scene.domain.upstream}, {"downstream", scene.domain.downstream}, {"lateral", scene.domain.lateral},
-                          {"margin", scene.domain.margin}, {"stretch_ratio", scene.domain.stretch_ratio},
+                          {"margin", scene.domain.margin}, {"wake", scene.domain.wake}, {"stretch_ratio", scene.domain.stretch_ratio},
                           {"lateral_boundary", scene.domain.periodic_lateral ? "periodic" : "free_slip"}}},
               {"cfl", scene.cfl},
               {"end", {{"mode", scene.end.mode == EndMode::steady ? "steady" : "unsteady"}, {"max_time", scene.end.max_time},

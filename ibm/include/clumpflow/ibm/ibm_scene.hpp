@@ -25,6 +25,7 @@ struct IbmDomainSpec {
   double downstream = 10.0;    ///< outflow plane distance after it, d_V
   double lateral = 5.0;        ///< half width in y and z, d_V
   double margin = 0.25;        ///< uniform cells this far beyond the body's extent, d_V
+  double wake = 0.0;           ///< and this much further downstream (a wake block resolved at h), d_V
   double stretch_ratio = 1.1;  ///< largest ratio of neighbouring cells outside the uniform box
   bool periodic_lateral = false;  ///< y and z sides periodic instead of free-slip walls
 };
