@@ -15,7 +15,10 @@ option(CLUMPFLOW_UNIT_TESTS_ONLY "Build only the libraries and unit tests (sanit
 # kernel (docs/benchmarks.md). Empty (the default) keeps the compiler's portable x86-64 baseline; a build with it
 # set runs only on CPUs that have that level (check /proc/cpuinfo flags). No fused multiply-add contraction, so
 # the wider build rounds as the portable one does (the DEM kernels give the same numbers lane by lane).
-set(CLUMPFLOW_ARCH "" CACHE STRING "-march value for all targets (empty: portable default)")
+# Default: this machine's vector units (the DEM pair kernel and sphere rotations run 8 lanes wide with AVX-512,
+# docs/benchmarks.md); -DCLUMPFLOW_ARCH= (empty) for a portable binary. -ffp-contract=off: no fused multiply-adds,
+# so each SIMD lane rounds as the scalar code does.
+set(CLUMPFLOW_ARCH "native" CACHE STRING "-march value for all targets (empty: portable x86-64)")
 if(CLUMPFLOW_ARCH)
   add_compile_options(-march=${CLUMPFLOW_ARCH} -ffp-contract=off)
 endif()
