@@ -121,8 +121,6 @@ class Session {
     return engine;
   }
 
-  /// Every rate insertion's batches due now; then the engine is prepared (sphere arrays, lists and the forces of
-  /// the state with the new clumps), so that snapshots and checkpoints see the state the next step starts from.
   // Steps the engine may take in one run() (bit for bit single steps, one kick pass fewer per step): up to the next
   // snapshot, checkpoint or end, at most kStepsPerRun (progress stays fresh), and stopping a step short of a rate
   // insertion's next batch so that insert_due sees every step where one can fall due.
@@ -141,6 +139,8 @@ class Session {
     return std::max<std::uint64_t>(steps, 1);
   }
 
+  /// Every rate insertion's batches due now; then the engine is prepared (sphere arrays, lists and the forces of
+  /// the state with the new clumps), so that snapshots and checkpoints see the state the next step starts from.
   void insert_due(dem::Engine& engine) {
     bool placed = false;
     for (std::size_t k = 0; k < rate_insertions_.size(); ++k) {
