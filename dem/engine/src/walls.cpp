@@ -105,15 +105,19 @@ CylindricalCoordinates cylindrical(const ConeWall& cone, const Eigen::Vector3d& 
   return {axial, rho, rho > 0.0 ? Eigen::Vector3d(radial / rho) : any_perpendicular(cone.axis_direction)};
 }
 
-WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre) {
-  const CylindricalCoordinates c = cylindrical(cone, centre);
-  const MeridionalContact m = meridional_contact(cone, c.rho, c.axial);
+/// The meridional closest point `m` of the point at `c` as a proximity in space.
+WallProximity closest_point_proximity(const ConeWall& cone, const CylindricalCoordinates& c, const MeridionalContact& m) {
   WallProximity result;
   if (!m.applicable) return result;
   result.applicable = true;
   result.distance = m.distance;
   result.normal = m.normal.x() * c.outward + m.normal.y() * cone.axis_direction;
   return result;
+}
+
+WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre) {
+  const CylindricalCoordinates c = cylindrical(cone, centre);
+  return closest_point_proximity(cone, c, meridional_contact(cone, c.rho, c.axial));
 }
 
 // A sphere that touches the cone on both sides of the meridional plane through its centre spans the cone all round:
@@ -133,11 +137,8 @@ WallProximity cone_proximity(const ConeWall& cone, const Eigen::Vector3d& centre
 WallProximity cone_contact(const ConeWall& cone, const Eigen::Vector3d& centre, double radius) {
   const CylindricalCoordinates c = cylindrical(cone, centre);
   const MeridionalContact near = meridional_contact(cone, c.rho, c.axial);
-  WallProximity result;
+  WallProximity result = closest_point_proximity(cone, c, near);
   if (!near.applicable) return result;
-  result.applicable = true;
-  result.distance = near.distance;
-  result.normal = near.normal.x() * c.outward + near.normal.y() * cone.axis_direction;
   if (near.distance >= radius || !(near.foot_radius > 0.0)) return result;  // not touching, or at the apex
   const MeridionalContact far = meridional_contact(cone, -c.rho, c.axial);
   if (!far.applicable || !(far.distance > 0.0) || far.distance >= radius || !(far.foot_radius > 0.0)) return result;

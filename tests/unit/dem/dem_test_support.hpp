@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 
 #include "clumpflow/dem/clump_template.hpp"
@@ -42,6 +43,27 @@ inline Engine make_dimer_engine() {
   dimer.spheres = {{{-0.3e-3, 0.0, 0.0}, 0.5e-3}, {{0.3e-3, 0.0, 0.0}, 0.4e-3}};
   engine.add_template(make_clump_template(dimer, engine.materials(), 0));
   return engine;
+}
+
+/// An engine (dt = 1 µs, no gravity) with one soft material (index `material`) and one dumbbell template: spheres
+/// of radii radius_a and radius_b at −half_spacing and +half_spacing on x (the insertion tests' clump).
+struct DumbbellEngine {
+  std::unique_ptr<Engine> engine;
+  std::size_t dumbbell = 0;
+  std::size_t material = 0;
+};
+inline DumbbellEngine make_dumbbell_engine(double half_spacing, double radius_a, double radius_b) {
+  DumbbellEngine built;
+  MaterialTable materials;
+  built.material = materials.add(make_material("plastic", 1e7, 0.3, 1000.0));
+  EngineSettings settings;
+  settings.time_step = 1e-6;
+  built.engine = std::make_unique<Engine>(materials, settings);
+  geometry::Clump clump;
+  clump.name = "dumbbell";
+  clump.spheres = {{Eigen::Vector3d(-half_spacing, 0, 0), radius_a}, {Eigen::Vector3d(half_spacing, 0, 0), radius_b}};
+  built.dumbbell = built.engine->add_template(make_clump_template(clump, materials, built.material));
+  return built;
 }
 
 /// Closed-form Hertz impact (Johnson, Contact Mechanics 1985, ch. 11), written out here

@@ -15,24 +15,9 @@ using namespace clumpflow::dem::test;
 
 namespace {
 
-struct Column {
-  MaterialTable materials;
-  std::unique_ptr<Engine> engine;
-  std::size_t dumbbell = 0;
-};
+using Column = DumbbellEngine;
 
-Column make_column() {
-  Column column;
-  const std::size_t m = column.materials.add(make_material("plastic", 1e7, 0.3, 1000.0));
-  EngineSettings settings;
-  settings.time_step = 1e-6;
-  column.engine = std::make_unique<Engine>(column.materials, settings);
-  clumpflow::geometry::Clump clump;
-  clump.name = "dumbbell";
-  clump.spheres = {{Eigen::Vector3d(-0.4e-3, 0, 0), 0.5e-3}, {Eigen::Vector3d(0.4e-3, 0, 0), 0.35e-3}};
-  column.dumbbell = column.engine->add_template(make_clump_template(clump, column.materials, m));
-  return column;
-}
+Column make_column() { return make_dumbbell_engine(0.4e-3, 0.5e-3, 0.35e-3); }
 
 // A tilted column, so that nothing relies on the axis being a coordinate axis.
 CylinderRegion tilted_column() {

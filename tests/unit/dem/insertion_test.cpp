@@ -11,22 +11,11 @@ using namespace clumpflow::dem::test;
 
 namespace {
 
-struct Box {
-  MaterialTable materials;
-  std::unique_ptr<Engine> engine;
-  std::size_t dumbbell = 0;
-};
+using Box = DumbbellEngine;
 
 Box make_box_engine() {
-  Box box;
-  const std::size_t m = box.materials.add(make_material("plastic", 1e7, 0.3, 1000.0));
-  EngineSettings settings;
-  settings.time_step = 1e-6;
-  box.engine = std::make_unique<Engine>(box.materials, settings);
-  clumpflow::geometry::Clump clump;
-  clump.name = "dumbbell";
-  clump.spheres = {{Eigen::Vector3d(-0.8e-3, 0, 0), 1e-3}, {Eigen::Vector3d(0.8e-3, 0, 0), 0.7e-3}};
-  box.dumbbell = box.engine->add_template(make_clump_template(clump, box.materials, m));
+  Box box = make_dumbbell_engine(0.8e-3, 1e-3, 0.7e-3);
+  const std::size_t m = box.material;
   for (const Wall& w : make_box(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(0.02), m)) box.engine->add_wall(w);
   // a cylinder rod through the middle, to be avoided
   box.engine->add_wall({"rod", CylinderWall{Eigen::Vector3d(0.01, 0.01, 0), Eigen::Vector3d::UnitZ(), 2e-3, false}, m});
