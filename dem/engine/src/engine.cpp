@@ -11,11 +11,12 @@
 #include "clumpflow/dem/rigid_body.hpp"
 #include "hertz_mindlin_inline.hpp"
 #include "isotropic_rotation.hpp"
+#include "vector_helpers.hpp"
 
 namespace clumpflow::dem {
 namespace {
 
-std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
+using detail::vector_text;
 
 }  // namespace
 

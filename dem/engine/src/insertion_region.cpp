@@ -7,19 +7,15 @@
 #include <type_traits>
 
 #include "clumpflow/core/input_error.hpp"
+#include "vector_helpers.hpp"
 
 namespace clumpflow::dem {
 namespace {
 
 const std::string kSource = "insertion";
 
-std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
-
-/// A unit vector perpendicular to the unit vector u (as walls.cpp).
-Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& u) {
-  const Eigen::Vector3d trial = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return (trial - trial.dot(u) * u).normalized();
-}
+using detail::any_perpendicular;
+using detail::vector_text;
 
 void validate_box(const BoxRegion& box) {
   if (!box.low.allFinite() || !box.high.allFinite() || !(box.low.array() < box.high.array()).all())

@@ -9,22 +9,19 @@
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/mesh_wall.hpp"
+#include "vector_helpers.hpp"
 
 namespace clumpflow::dem {
 namespace {
 
-std::string vector_text(const Eigen::Vector3d& v) { return fmt::format("({}, {}, {})", v.x(), v.y(), v.z()); }
+using detail::vector_text;
 
 void require_direction(const Eigen::Vector3d& v, const std::string& source, const char* key) {
   if (!v.allFinite() || std::abs(v.norm() - 1.0) > 1e-9)
     throw_input_error(source, key, vector_text(v), "a finite unit vector");
 }
 
-/// A unit vector perpendicular to the unit vector u.
-Eigen::Vector3d any_perpendicular(const Eigen::Vector3d& u) {
-  const Eigen::Vector3d trial = std::abs(u.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return (trial - trial.dot(u) * u).normalized();
-}
+using detail::any_perpendicular;
 
 }  // namespace
 
