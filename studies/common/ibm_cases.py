@@ -44,6 +44,8 @@ def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_opt
         with open(scene, "w") as f:
             f.write(scene_text)
         command = ["mpiexec", "-n", str(ranks)]
+        if ranks == 1:  # Open MPI binds a lone rank to core 0: two one-rank studies side by side would share it
+            command += ["--bind-to", "none"]
         if os.geteuid() == 0:
             command.append("--allow-run-as-root")
         command += [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
