@@ -71,6 +71,7 @@ void FractionalStep::predict(StepStats& stats) {
   projection_.operators().gradient(pressure_, pressure_gradient_);
   CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
   if (forcing_) forcing_->add_carried_force(rhs_, dt_);                    // + dt S F (last step's body forcing)
+  if (body_force_ && time_ >= body_force_start_ && time_ < body_force_end_) CLUMPFLOW_PETSC(VecAXPY(rhs_, dt_, body_force_));  // + dt f
   set_boundary_rows(rhs_);
   CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
   balance_outflow(velocity_);

@@ -26,6 +26,7 @@
 #include "clumpflow/ibm/run_guards.hpp"
 #include "clumpflow/ibm/run_resume.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/ibm/wake_perturbation.hpp"
 
 namespace clumpflow::ibm {
 namespace {
@@ -104,6 +105,14 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic));
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
   solver.set_body(&forcing);
+  // a scene's wake perturbation acts for its duration; the end criterion samples only the flow after it
+  std::optional<WakePerturbation> perturbation;
+  if (scene.perturbation) {
+    perturbation.emplace(layout, *scene.perturbation);
+    solver.set_temporary_body_force(perturbation->acceleration(), perturbation->start(), perturbation->end());
+  }
+  const double measured_from = perturbation ? perturbation->end() : 0.0;
+  const double earliest_end = std::max(measured_from, scene.end.minimum_time);
   const Eigen::Vector3d cv_offset = Eigen::Vector3d::Constant(grid.margin - 2.0 * grid.spacing);  // 2 h clear of kernels and box edge
   ControlVolumeForce control_volume(layout, body.extent_low - cv_offset, body.extent_high + cv_offset, nu);
   refuse_unused_petsc_options();
@@ -195,11 +204,12 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       if (steps % scene.force_interval == 0) {
         history.write({steps, solver.time(), cf, ct, last_control_volume, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
       }
-      monitors.add_step(solver.time(), last);
+      const bool measuring = solver.time() >= measured_from - 1e-9 * dt;
+      if (measuring) monitors.add_step(solver.time(), last);
       if (solver.time() >= next_check - 1e-9 * dt) {
         next_check += scene.end.check_interval;
-        monitors.add_check(solver.time(), last);
-        if (monitors.estimate(0).converged) {
+        if (measuring) monitors.add_check(solver.time(), last);
+        if (solver.time() >= earliest_end - 1e-9 * dt && monitors.estimate(0).converged) {
           status = RunStatus::converged;
           break;
         }

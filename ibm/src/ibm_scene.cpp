@@ -92,12 +92,16 @@ void read_domain(const SceneNode& node, IbmDomainSpec& domain) {
 }
 
 void read_end(const SceneNode& node, IbmEndSpec& end) {
-  node.allow_only({"mode", "max_time", "tolerance", "check_interval", "minimum_window"});
+  node.allow_only({"mode", "max_time", "tolerance", "check_interval", "minimum_window", "minimum_time"});
   if (const auto mode = node.optional("mode")) end.mode = mode->as_choice({"steady", "unsteady"}) == "steady" ? EndMode::steady : EndMode::unsteady;
   end.max_time = node.positive_or("max_time", end.max_time);
   if (const auto tolerance = node.optional("tolerance")) end.tolerance = tolerance->as_number_in(1e-8, 0.5);
   end.check_interval = node.positive_or("check_interval", end.check_interval);
   end.minimum_window = node.positive_or("minimum_window", end.minimum_window);
+  if (const auto minimum_time = node.optional("minimum_time")) {
+    end.minimum_time = minimum_time->as_non_negative();
+    if (end.minimum_time >= end.max_time) minimum_time->fail(fmt::format("a time before max_time = {}", end.max_time));
+  }
   if (end.minimum_window >= end.max_time && end.mode == EndMode::unsteady) {
     node.required("minimum_window").fail(fmt::format("a window shorter than max_time = {}", end.max_time));
   }
@@ -116,10 +120,27 @@ void read_output(const SceneNode& node, IbmScene& scene) {
   scene.checkpoint_interval = node.positive_or("checkpoint_interval", scene.checkpoint_interval);
 }
 
+WakePerturbationSpec read_perturbation(const SceneNode& node) {
+  node.allow_only({"start", "duration", "acceleration", "region"});
+  WakePerturbationSpec perturbation;
+  perturbation.start = node.required("start").as_non_negative();
+  perturbation.duration = node.required("duration").as_positive();
+  const auto acceleration = node.required("acceleration");
+  perturbation.acceleration = acceleration.as_vector3();
+  if (!(perturbation.acceleration.norm() > 0.0)) acceleration.fail("a non-zero force per unit mass [ax, ay, az] (U^2/d_V)");
+  const auto region = node.required("region");
+  region.allow_only({"low", "high"});
+  perturbation.low = region.required("low").as_vector3();
+  const auto high = region.required("high");
+  perturbation.high = high.as_vector3();
+  if (!(perturbation.high.array() > perturbation.low.array()).all()) high.fail("a corner above 'low' on every axis");
+  return perturbation;
+}
+
 }  // namespace
 
 IbmScene read_ibm_scene(const SceneNode& root, bool require_flow) {
-  root.allow_only({"body", "flow", "domain", "resolution", "time", "end", "forcing", "output"});
+  root.allow_only({"body", "flow", "domain", "resolution", "time", "end", "forcing", "output", "perturbation"});
   IbmScene scene;
   scene.source = root.source();
   scene.body = read_body(root.required("body"));
@@ -133,6 +154,7 @@ IbmScene read_ibm_scene(const SceneNode& root, bool require_flow) {
   if (const auto end = root.optional("end")) read_end(*end, scene.end);
   if (const auto forcing = root.optional("forcing")) read_forcing(*forcing, scene);
   if (const auto output = root.optional("output")) read_output(*output, scene);
+  if (const auto perturbation = root.optional("perturbation")) scene.perturbation = read_perturbation(*perturbation);
   return scene;
 }
 

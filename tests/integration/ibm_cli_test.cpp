@@ -208,6 +208,67 @@ TEST(IbmCli, AResumeOfAnotherSceneOrWithoutACheckpointIsRefused) {
   EXPECT_NE(refused.err.find("value 20.0"), std::string::npos) << refused.err;
 }
 
+// A wake perturbation changes nothing before it starts (rows equal to the last digit to those of the run without
+// it), changes the lift once it acts, is echoed in summary.json, and a bad one is refused naming its key.
+TEST(IbmCli, AWakePerturbationActsFromItsStartOnlyAndABadOneIsRefused) {
+  const auto dir = make_temp_directory("ibm_perturbation");
+  const std::string perturbation =
+      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [0.5, -0.5, -0.5], high: [1.5, 0.5, 0.5]}}\n";
+  const auto plain = write_file(dir, "plain.yaml", kSmallScene);
+  const auto pushed = write_file(dir, "pushed.yaml", std::string(kSmallScene) + perturbation);
+  ASSERT_EQ(run_clumpflow("ibm " + plain + " -o " + dir + "/plain --quiet").exit_status, 0);
+  const auto result = run_clumpflow("ibm " + pushed + " -o " + dir + "/pushed --quiet");
+  ASSERT_EQ(result.exit_status, 0) << result.err;
+  std::ifstream a(dir + "/plain/forces.csv"), b(dir + "/pushed/forces.csv");
+  std::string row_a, row_b;
+  std::getline(a, row_a), std::getline(b, row_b);  // headers
+  int before = 0, changed_after = 0;
+  while (std::getline(a, row_a) && std::getline(b, row_b)) {
+    const int step = std::stoi(row_a);
+    const auto coefficients = [](const std::string& row) { return row.substr(0, row.rfind(',')); };  // without the step's seconds
+    // dt = 1/15: step n starts at (n - 1)/15, so steps 1-8 start before t = 0.5 and step 9 (t = 8/15) is the first pushed
+    if (step <= 8) {
+      EXPECT_EQ(coefficients(row_a), coefficients(row_b)) << "step " << step;
+      ++before;
+    } else {
+      changed_after += coefficients(row_a) != coefficients(row_b);
+    }
+  }
+  EXPECT_EQ(before, 8);
+  EXPECT_EQ(changed_after, 7);  // steps 9-15: pushed (9-11) or after it
+  const auto summary = nlohmann::json::parse(read_text(dir + "/pushed/summary.json"));
+  EXPECT_EQ(summary["scene"]["perturbation"]["acceleration"][1].get<double>(), 0.5);
+
+  const auto bad = write_file(dir, "bad.yaml", std::string(kSmallScene) +
+      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [0.5, -0.5, -0.5], high: [1.5, -0.6, 0.5]}}\n");
+  const auto refused = run_clumpflow("ibm " + bad + " -o " + dir + "/bad --quiet");
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.err.find("(perturbation.region.high)"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("a corner above 'low' on every axis"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+}
+
+// end.minimum_time: a steady run that meets its (loose) tolerance early goes on to the first check at or after it.
+TEST(IbmCli, ASteadyRunDoesNotConvergeBeforeItsMinimumTime) {
+  const auto dir = make_temp_directory("ibm_minimum_time");
+  const std::string base = std::string(kSmallScene).replace(std::string(kSmallScene).find("end: {"), std::string::npos, "");
+  const auto early = write_file(dir, "early.yaml", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5}\n");
+  const auto late = write_file(dir, "late.yaml", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5, minimum_time: 1.1}\n");
+  ASSERT_EQ(run_clumpflow("ibm " + early + " -o " + dir + "/early --quiet").exit_status, 0);
+  ASSERT_EQ(run_clumpflow("ibm " + late + " -o " + dir + "/late --quiet").exit_status, 0);
+  const auto a = nlohmann::json::parse(read_text(dir + "/early/summary.json"));
+  const auto b = nlohmann::json::parse(read_text(dir + "/late/summary.json"));
+  EXPECT_EQ(a["status"], "converged");
+  EXPECT_EQ(b["status"], "converged");
+  EXPECT_LT(a["run"]["simulated_time"].get<double>(), 1.1);
+  // checks every 0.2 (every 3 steps of 1/15): the first at or after 1.1 is t = 1.2
+  EXPECT_NEAR(b["run"]["simulated_time"].get<double>(), 1.2, 1e-9);
+  const auto bad = write_file(dir, "bad.yaml", base + "end: {max_time: 2.0, minimum_time: 2.5}\n");
+  const auto refused = run_clumpflow("ibm " + bad + " -o " + dir + "/bad --quiet");
+  EXPECT_EQ(refused.exit_status, 2);
+  EXPECT_NE(refused.err.find("(end.minimum_time): got '2.5', expected a time before max_time = 2"), std::string::npos) << refused.err;
+}
+
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
   const auto dir = make_temp_directory("ibm_unstable");

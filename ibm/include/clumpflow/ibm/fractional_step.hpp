@@ -42,6 +42,11 @@ class FractionalStep {
 
   /// Adds a fixed body: multi-direct forcing on the predicted velocity before the projection.
   void set_body(DirectForcing* forcing) { forcing_ = forcing; }
+  /// Adds a body force per unit mass `acceleration` (a face field, kept by the caller) to the prediction of every
+  /// step that starts at start <= t < end (wake_perturbation.hpp).
+  void set_temporary_body_force(Vec acceleration, double start, double end) {
+    body_force_ = acceleration, body_force_start_ = start, body_force_end_ = end;
+  }
 
   StepStats step();
   [[nodiscard]] double time() const { return time_; }
@@ -69,6 +74,8 @@ class FractionalStep {
   double time_ = 0.0;
   bool first_step_ = true;
   DirectForcing* forcing_ = nullptr;
+  Vec body_force_ = nullptr;
+  double body_force_start_ = 0.0, body_force_end_ = 0.0;
   Projection projection_;
   Mat helmholtz_ = nullptr;
   KSP velocity_ksp_ = nullptr;

@@ -38,6 +38,18 @@ struct IbmEndSpec {
   double tolerance = 1e-3;        ///< relative: remaining transient (steady) or standard error (unsteady)
   double check_interval = 1.0;    ///< d_V/U between convergence checks (steady samples)
   double minimum_window = 20.0;   ///< unsteady: shortest averaging window, d_V/U
+  double minimum_time = 0.0;      ///< no convergence before this time, d_V/U (slow far fields: Stokes flow in a large box)
+};
+
+/// A transverse body force on the fluid for a while in a box of the wake, to seed asymmetric wake modes (the
+/// shedding of a sphere at Re 300 otherwise grows only from the marker lattice's asymmetry). Solver frame (x along
+/// the stream, origin at the centre of mass), lengths in d_V, times in d_V/U.
+struct WakePerturbationSpec {
+  double start = 0.0;                                      ///< first time it acts
+  double duration = 0.0;                                   ///< it acts while start <= t < start + duration
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  ///< force per unit mass, U^2/d_V
+  Eigen::Vector3d low = Eigen::Vector3d::Zero();           ///< box corners
+  Eigen::Vector3d high = Eigen::Vector3d::Zero();
 };
 
 struct IbmScene {
@@ -55,6 +67,7 @@ struct IbmScene {
   bool write_fields = false;        ///< HDF5 + XDMF of the final velocity and pressure
   int force_interval = 1;           ///< steps between rows of the force history
   double checkpoint_interval = 10.0;  ///< d_V/U between checkpoints (also one at the end)
+  std::optional<WakePerturbationSpec> perturbation;  ///< none unless the scene has `perturbation:`
 };
 
 /// Reads and checks a scene; throws InputError naming file, line, key, value and expectation.

@@ -1,0 +1,28 @@
+#pragma once
+/// @brief The body force of a scene's `perturbation:` (ibm_scene.hpp) as a face field: the acceleration's d
+/// component on every interior d-face whose position lies in the box, zero elsewhere.
+#include <petscvec.h>
+
+#include "clumpflow/ibm/ibm_scene.hpp"
+#include "clumpflow/ibm/staggered_layout.hpp"
+
+namespace clumpflow::ibm {
+
+class WakePerturbation {
+ public:
+  WakePerturbation(const StaggeredLayout& layout, const WakePerturbationSpec& spec);
+  ~WakePerturbation();
+  WakePerturbation(const WakePerturbation&) = delete;
+  WakePerturbation& operator=(const WakePerturbation&) = delete;
+
+  /// Force per unit mass on the faces (U^2/d_V).
+  [[nodiscard]] Vec acceleration() const { return field_; }
+  [[nodiscard]] double start() const { return start_; }
+  [[nodiscard]] double end() const { return end_; }  ///< it acts while start <= t < end
+
+ private:
+  Vec field_ = nullptr;
+  double start_, end_;
+};
+
+}  // namespace clumpflow::ibm

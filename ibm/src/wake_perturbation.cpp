@@ -1,0 +1,31 @@
+#include "clumpflow/ibm/wake_perturbation.hpp"
+
+#include "clumpflow/ibm/face_loops.hpp"
+#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/ibm/stag_arrays.hpp"
+
+namespace clumpflow::ibm {
+
+WakePerturbation::WakePerturbation(const StaggeredLayout& layout, const WakePerturbationSpec& spec)
+    : start_(spec.start), end_(spec.start + spec.duration) {
+  CLUMPFLOW_PETSC(DMCreateGlobalVector(layout.face_dm(), &field_));
+  CLUMPFLOW_PETSC(VecZeroEntries(field_));
+  const StagArrayWrite array(layout.face_dm(), field_);
+  for (int d = 0; d < 3; ++d) {
+    const double value = spec.acceleration[d];
+    if (value == 0.0) continue;
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      if (is_boundary_face(layout, d, f)) return;  // boundary faces keep their boundary values
+      for (int a = 0; a < 3; ++a) {
+        const PetscInt i = f[static_cast<std::size_t>(a)];
+        const double x = a == d ? layout.face_position(a, i) : layout.centre(a, i);  // where the d-face sits
+        if (x < spec.low[a] || x > spec.high[a]) return;
+      }
+      array.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] = value;
+    });
+  }
+}
+
+WakePerturbation::~WakePerturbation() { VecDestroy(&field_); }
+
+}  // namespace clumpflow::ibm
