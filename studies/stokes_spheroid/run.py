@@ -1,12 +1,17 @@
 #!/usr/bin/python3
 """Stokes-regime validation of the resolved solver (issue 3): a sphere and a prolate spheroid (a/r = 2) at
-Re = 0.1 (on d_V), the spheroid axial (0 deg) and broadside (90 deg), each in two cubic domains of half-width L.
-The wall effect of a finite box falls off as d_V/L (Stokes), so c(L -> inf) = (L2 c2 - L1 c1)/(L2 - L1).
+Re = 0.1 (on d_V), the spheroid axial (0 deg) and broadside (90 deg), each in cubic domains of half-width L.
+Confinement: by the method of reflections a body in a box of size L feels F/F_inf = 1/(1 - k a/L + m (a/L)^3 + ...)
+(Happel & Brenner 1965, ch. 7; Haberman & Sayre's cylinder-wall law has this form), so 1/c_D is fitted in
+lambda = d_V/(2L): linear through two widths, with the cubic term through three (the two widest alone, linear,
+give the spread quoted as the extrapolation's uncertainty). Grid: the sphere also runs at --grid-resolutions in
+the narrowest box; Richardson over the resolutions gives c(h -> 0)/c(h), which multiplies the box-free sphere
+value (grid and domain errors taken as separable, as in the drag-curve study).
 Checks: the sphere against Oseen, c_D Re/24 = 1 + 3 Re/16 (drag_formulas.md 1.1); the spheroid through
 K = c_D(spheroid)/c_D(sphere) at the same Re, grid and domains against the exact Stokes resistance of
 spheroid_stokes_resistance.csv (normalised on the volume-equivalent sphere), which removes most of the
-confinement and of the O(Re) inertia common to both bodies. Finished cases are skipped (resumable).
---check exits 1 when an extrapolated value is more than --tolerance from its reference."""
+confinement, of the O(Re) inertia and of the grid error common to both bodies. Finished cases are skipped
+(resumable). --check exits 1 when a value is more than --tolerance from its reference."""
 import argparse
 import csv
 import os
@@ -15,6 +20,8 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
 from ibm_cases import DEFAULT_BINARY, ROOT, check_status, domain_block, run_case  # noqa: E402
+from confinement import box_free  # noqa: E402
+from richardson import richardson  # noqa: E402
 
 REYNOLDS = 0.1
 ASPECT = 2.0  # polar / equatorial semi-axis
@@ -34,10 +41,14 @@ def exact_resistance():
     raise SystemExit(f"{path}: no row for aspect ratio {ASPECT}")
 
 
-def scene(body, angle, half_width, resolution, max_time):
+def scene(body, angle, half_width, resolution):
+    # the far field builds up by diffusion over the box, L^2/nu = L^2 Re: no convergence before one such time (the
+    # steady check alone stopped L = 9 at t = 1.5, on the overshoot), at most 15 of them (at least t = 4)
+    viscous_time = half_width * half_width * REYNOLDS
     return (f"body:\n{BODIES[body]}flow: {{reynolds: {REYNOLDS}, angle: {angle}}}\n"
             + domain_block(half_width, half_width, half_width, 1.2)
-            + f"resolution: {resolution}\nend: {{mode: steady, max_time: {max_time}, tolerance: 5.0e-4, check_interval: 0.5}}\n")
+            + f"resolution: {resolution}\nend: {{mode: steady, max_time: {max(4.0, 15.0 * viscous_time):g}, minimum_time: {viscous_time:g}, "
+            f"tolerance: 5.0e-4, check_interval: 0.5}}\n")
 
 
 def main():
@@ -45,55 +56,72 @@ def main():
     parser.add_argument("--binary", default=DEFAULT_BINARY)
     parser.add_argument("--ranks", type=int, default=2)
     parser.add_argument("--resolution", type=int, default=8)
-    parser.add_argument("--widths", default="4,6", help="two domain half-widths in d_V")
+    parser.add_argument("--widths", default="4,6,9", help="two or three domain half-widths in d_V")
+    parser.add_argument("--grid-resolutions", default="12,16",
+                        help="finer resolutions for the sphere in the narrowest box (Richardson grid factor); '' for none")
     parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "stokes_spheroid"))
-    parser.add_argument("--tolerance", type=float, default=0.05)
+    parser.add_argument("--tolerance", type=float, default=0.02)
     parser.add_argument("--check", action="store_true")
     args = parser.parse_args()
-    widths = [float(w) for w in args.widths.split(",")]
+    widths = sorted(float(w) for w in args.widths.split(","))
+    if len(widths) not in (2, 3):
+        parser.error(f"--widths {args.widths}: expected two or three half-widths")
+    fine = [int(r) for r in args.grid_resolutions.split(",") if r]
+    runs = [(body, angle, width, args.resolution) for body, angle in CASES for width in widths]
+    runs[len(widths):len(widths)] = [("sphere", 0, widths[0], resolution) for resolution in fine]  # the sphere's cases first
     results = {}
     print(f"{'case':>22} {'L':>4} {'cells':>8} {'steps':>6} {'wall s':>7} {'c_D':>9} {'c_D (CV)':>9}")
-    for body, angle in CASES:
-        for width in widths:
-            name = f"{body}_{angle}_L{width:g}_h{args.resolution}"
-            # steady after a few viscous times L^2/nu = L^2 Re
-            s = run_case(args.output, name, scene(body, angle, width, args.resolution, max_time=max(4.0, 1.5 * width * width * REYNOLDS * 10)),
-                         args.binary, args.ranks)
-            if s is None:
-                print(f"{name}: did not finish")
-                continue
-            cd = s["results"]["c_d"]["value"]
-            results[(body, angle, width)] = cd
-            print(f"{name:>22} {width:4g} {s['grid']['cells']:8d} {s['run']['steps']:6d} {s['run']['wall_seconds']:7.0f} {cd:9.3f} "
-                  f"{s['results']['control_volume_last_step']['c_d']:9.3f}")
-    l1, l2 = widths
-    def extrapolate(key):
-        c1, c2 = results.get((*key, l1)), results.get((*key, l2))
-        return None if c1 is None or c2 is None else (l2 * c2 - l1 * c1) / (l2 - l1)
+    for body, angle, width, resolution in runs:
+        name = f"{body}_{angle}_L{width:g}_h{resolution}"
+        s = run_case(args.output, name, scene(body, angle, width, resolution), args.binary, args.ranks)
+        if s is None:
+            print(f"{name}: did not finish")
+            continue
+        cd = s["results"]["c_d"]["value"]
+        results[(body, angle, width, resolution)] = cd
+        print(f"{name:>22} {width:4g} {s['grid']['cells']:8d} {s['run']['steps']:6d} {s['run']['wall_seconds']:7.0f} {cd:9.3f} "
+              f"{s['results']['control_volume_last_step']['c_d']:9.3f}")
+
+    def extrapolate(body, angle):
+        points = [(w, results.get((body, angle, w, args.resolution))) for w in widths]
+        return None if any(c is None for _, c in points) else box_free(points)
+
     failures = []
-    sphere = extrapolate(("sphere", 0))
+    oseen = (24 / REYNOLDS) * (1 + 3 * REYNOLDS / 16)
+    sphere = extrapolate("sphere", 0)
     if sphere is not None:
-        oseen = (24 / REYNOLDS) * (1 + 3 * REYNOLDS / 16)
-        error = sphere / oseen - 1
-        print(f"sphere: c_D(L->inf) = {sphere:.2f}, Oseen {oseen:.2f}: {100 * error:+.2f}%")
+        value, spread = sphere
+        spread_text = "" if spread is None else f" (two widest, linear: {100 * spread / value:+.2f}%)"
+        print(f"sphere at D/h {args.resolution}: c_D(L->inf) = {value:.2f}{spread_text}, Oseen {oseen:.2f}: {100 * (value / oseen - 1):+.2f}%")
+        grid = [(1.0 / r, results.get(("sphere", 0, widths[0], r))) for r in [args.resolution] + fine]
+        if len(fine) == 2 and all(c is not None for _, c in grid):
+            fit = richardson(grid)
+            if fit is None:
+                failures.append(f"sphere: D/h {args.resolution}, {', '.join(map(str, fine))} at L = {widths[0]:g} show no observed order")
+            else:
+                factor = fit["extrapolated"] / grid[0][1]
+                value *= factor
+                print(f"grid factor at L = {widths[0]:g}: c(h->0)/c(D/h {args.resolution}) = {factor:.4f} (observed order {fit['order']:.2f})")
+        elif fine:
+            failures.append("sphere: the grid-factor runs did not finish")
+        error = value / oseen - 1
+        print(f"sphere: c_D = {value:.2f}, Oseen {oseen:.2f}: {100 * error:+.2f}%")
         if abs(error) > args.tolerance:
             failures.append(f"sphere {100 * error:+.2f}%")
     exact = exact_resistance()
     for angle in (0, 90):
-        ratios = []
-        for width in widths:
-            if ("spheroid", angle, width) in results and ("sphere", 0, width) in results:
-                ratios.append(results[("spheroid", angle, width)] / results[("sphere", 0, width)])
-        spheroid = extrapolate(("spheroid", angle))
+        ratios = [results[("spheroid", angle, w, args.resolution)] / results[("sphere", 0, w, args.resolution)]
+                  for w in widths if ("spheroid", angle, w, args.resolution) in results and ("sphere", 0, w, args.resolution) in results]
+        spheroid = extrapolate("spheroid", angle)
         if spheroid is not None and sphere is not None:
-            k = spheroid / sphere
+            k = spheroid[0] / sphere[0]
             error = k / exact[angle] - 1
             print(f"spheroid a/r = {ASPECT:g} at {angle:>2} deg: K = {k:.4f} (same-domain ratios {', '.join(f'{r:.4f}' for r in ratios)}), "
                   f"exact Stokes {exact[angle]:.4f}: {100 * error:+.2f}%")
             if abs(error) > args.tolerance:
                 failures.append(f"spheroid {angle} deg {100 * error:+.2f}%")
     if args.check:
-        return check_status(failures, len(results), len(CASES) * len(widths))
+        return check_status(failures, len(results), len(runs))
     return 0
 
 

@@ -9,3 +9,6 @@ add_subdirectory(dem_run)
 if(NOT CLUMPFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(ibm)
 endif()
+# The studies' extrapolation helpers (Python, no build needed).
+add_test(NAME studies_extrapolation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/test_extrapolation.py)
+set_tests_properties(studies_extrapolation PROPERTIES LABELS unit TIMEOUT 60)
