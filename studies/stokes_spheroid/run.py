@@ -41,13 +41,15 @@ def exact_resistance():
     raise SystemExit(f"{path}: no row for aspect ratio {ASPECT}")
 
 
-def scene(body, angle, half_width, resolution):
+def scene(body, angle, half_width, resolution, time_step):
     # the far field builds up by diffusion over the box, L^2/nu = L^2 Re: no convergence before one such time (the
-    # steady check alone stopped L = 9 at t = 1.5, on the overshoot), at most 15 of them (at least t = 4)
+    # steady check alone stopped L = 9 at t = 1.5, on the overshoot), at most three of them (at least t = 12; the
+    # broadside spheroid's last 0.1 % creeps on for longer and is quoted as its remaining-transient uncertainty)
     viscous_time = half_width * half_width * REYNOLDS
     return (f"body:\n{BODIES[body]}flow: {{reynolds: {REYNOLDS}, angle: {angle}}}\n"
             + domain_block(half_width, half_width, half_width, 1.2)
-            + f"resolution: {resolution}\nend: {{mode: steady, max_time: {max(4.0, 15.0 * viscous_time):g}, minimum_time: {viscous_time:g}, "
+            + f"resolution: {resolution}\ntime: {{cfl: {time_step * resolution:g}}}\n"
+            + f"end: {{mode: steady, max_time: {max(12.0, 3.0 * viscous_time):g}, minimum_time: {viscous_time:g}, "
             f"tolerance: 5.0e-4, check_interval: 0.5}}\n")
 
 
@@ -59,7 +61,11 @@ def main():
     parser.add_argument("--widths", default="4,6,9", help="two or three domain half-widths in d_V")
     parser.add_argument("--grid-resolutions", default="12,16",
                         help="finer resolutions for the sphere in the narrowest box (Richardson grid factor); '' for none")
+    parser.add_argument("--time-step", type=float, default=0.0125,
+                        help="dt in d_V/U for every case (the same at every resolution, so the grid sequence sees no "
+                             "change of the time-splitting error: at Re 0.1, D/h 8, dt 0.05 gives c_D 1 %% below dt 0.0125)")
     parser.add_argument("--output", default=os.path.join(ROOT, "build", "studies", "stokes_spheroid"))
+    parser.add_argument("--only-report", action="store_true", help="tabulate finished cases, run nothing")
     parser.add_argument("--tolerance", type=float, default=0.02)
     parser.add_argument("--check", action="store_true")
     args = parser.parse_args()
@@ -73,7 +79,8 @@ def main():
     print(f"{'case':>22} {'L':>4} {'cells':>8} {'steps':>6} {'wall s':>7} {'c_D':>9} {'c_D (CV)':>9}")
     for body, angle, width, resolution in runs:
         name = f"{body}_{angle}_L{width:g}_h{resolution}"
-        s = run_case(args.output, name, scene(body, angle, width, resolution), args.binary, args.ranks)
+        s = run_case(args.output, name, scene(body, angle, width, resolution, args.time_step), args.binary, args.ranks,
+                     run=not args.only_report)
         if s is None:
             print(f"{name}: did not finish")
             continue

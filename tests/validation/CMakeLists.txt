@@ -19,7 +19,7 @@ set_tests_properties(ibm_sphere_drag_curve PROPERTIES LABELS validation TIMEOUT 
 add_test(NAME ibm_stokes_spheroid
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/stokes_spheroid/run.py --check
           --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/stokes_spheroid)
-set_tests_properties(ibm_stokes_spheroid PROPERTIES LABELS validation TIMEOUT 5400)
+set_tests_properties(ibm_stokes_spheroid PROPERTIES LABELS validation TIMEOUT 10800)
 
 # DEM poured bed: interior packing fraction of a poured frictional bed (1–2.5 min in Release).
 clumpflow_add_gtest(dem_validation_tests validation
