@@ -109,6 +109,12 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   std::optional<WakePerturbation> perturbation;
   if (scene.perturbation) {
     perturbation.emplace(layout, *scene.perturbation);
+    if (perturbation->faces() == 0) {
+      const auto& box = *scene.perturbation;
+      throw_input_error(scene.source.string(), "perturbation.region",
+                        fmt::format("low {} {} {}, high {} {} {}", box.low.x(), box.low.y(), box.low.z(), box.high.x(), box.high.y(), box.high.z()),
+                        "a box holding interior faces of the grid (solver frame, d_V from the centre of mass)");
+    }
     solver.set_temporary_body_force(perturbation->acceleration(), perturbation->start(), perturbation->end());
   }
   const double measured_from = perturbation ? perturbation->end() : 0.0;

@@ -22,8 +22,10 @@ WakePerturbation::WakePerturbation(const StaggeredLayout& layout, const WakePert
         if (x < spec.low[a] || x > spec.high[a]) return;
       }
       array.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] = value;
+      ++faces_;
     });
   }
+  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, &faces_, 1, MPI_LONG, MPI_SUM, PetscObjectComm(reinterpret_cast<PetscObject>(field_))));
 }
 
 WakePerturbation::~WakePerturbation() { VecDestroy(&field_); }

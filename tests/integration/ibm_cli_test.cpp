@@ -246,6 +246,12 @@ TEST(IbmCli, AWakePerturbationActsFromItsStartOnlyAndABadOneIsRefused) {
   EXPECT_NE(refused.err.find("(perturbation.region.high)"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("a corner above 'low' on every axis"), std::string::npos) << refused.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
+  const auto outside = write_file(dir, "outside.yaml", std::string(kSmallScene) +
+      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [20, 0, 0], high: [21, 1, 1]}}\n");
+  const auto nowhere = run_clumpflow("ibm " + outside + " -o " + dir + "/outside --quiet");
+  EXPECT_EQ(nowhere.exit_status, 2);
+  EXPECT_NE(nowhere.err.find("outside.yaml:perturbation.region: got 'low 20 0 0, high 21 1 1', expected a box holding interior faces"), std::string::npos) << nowhere.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/outside"));
 }
 
 // end.minimum_time: a steady run that meets its (loose) tolerance early goes on to the first check at or after it.

@@ -49,8 +49,10 @@ TEST(WakePerturbation, TheFieldHoldsTheAccelerationOnTheFacesInsideItsBoxOnly) {
       EXPECT_EQ(value, in_box ? acceleration[d] : 0.0) << "face " << d << " at " << f[0] << " " << f[1] << " " << f[2];
       inside += in_box && d == 1;
     });
-  // the uniform cells (h = 1/8) hold 8 x 9 x 8 y-faces in [0.5, 1.5] x [-0.5, 0.5]^2 (y-faces on the box's ends count)
+  // the uniform cells (h = 1/8) hold 8 x 9 x 8 y-faces in [0.5, 1.5] x [-0.5, 0.5]^2 (y-faces on the box's ends count),
+  // and as many z-faces
   EXPECT_EQ(inside, 8 * 9 * 8);
+  EXPECT_EQ(perturbation.faces(), 2 * 8 * 9 * 8);
 }
 
 TEST(WakePerturbation, AUniformPushGivesTheStreamItsImpulseAndNothingBeforeItStarts) {

@@ -19,10 +19,13 @@ class WakePerturbation {
   [[nodiscard]] Vec acceleration() const { return field_; }
   [[nodiscard]] double start() const { return start_; }
   [[nodiscard]] double end() const { return end_; }  ///< it acts while start <= t < end
+  /// Faces it acts on, over all ranks (0: the box holds no interior face of the grid).
+  [[nodiscard]] long faces() const { return faces_; }
 
  private:
   Vec field_ = nullptr;
   double start_, end_;
+  long faces_ = 0;
 };
 
 }  // namespace clumpflow::ibm
