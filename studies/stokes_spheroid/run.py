@@ -73,6 +73,8 @@ def main():
     if len(widths) not in (2, 3):
         parser.error(f"--widths {args.widths}: expected two or three half-widths")
     fine = [int(r) for r in args.grid_resolutions.split(",") if r]
+    if len(fine) not in (0, 2):
+        parser.error(f"--grid-resolutions {args.grid_resolutions}: expected two resolutions (Richardson over three grids) or ''")
     runs = [(body, angle, width, args.resolution) for body, angle in CASES for width in widths]
     runs[len(widths):len(widths)] = [("sphere", 0, widths[0], resolution) for resolution in fine]  # the sphere's cases first
     results = {}
