@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include <csignal>
 #include <chrono>
@@ -36,13 +37,20 @@ std::string read_text(const std::filesystem::path& path) {
   return buffer.str();
 }
 
+/// Writes `text` to DIR/NAME.yaml, runs `ibm` on it (with `options`) into DIR/NAME and expects a refusal: exit
+/// status 2, every one of `messages` in stderr, and no output folder.
+void expect_scene_refused(const std::string& dir, const std::string& name, const std::string& text, const std::vector<std::string>& messages,
+                          const std::string& options = "") {
+  const auto scene = write_file(dir, name + ".yaml", text);
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/" + name + " --quiet " + options);
+  EXPECT_EQ(result.exit_status, 2) << name;
+  for (const auto& message : messages) EXPECT_NE(result.err.find(message), std::string::npos) << result.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/" + name)) << name;
+}
+
 TEST(IbmCli, UnknownSceneKeyIsRefusedWithItsLineAndNothingIsWritten) {
-  const auto dir = make_temp_directory("ibm_bad_key");
-  const auto scene = write_file(dir, "scene.yaml", std::string(kSmallScene) + "resolutoin: 8\n");
-  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_NE(result.err.find("scene.yaml:7:1 (resolutoin): got 'resolutoin', expected one of the keys"), std::string::npos) << result.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  expect_scene_refused(make_temp_directory("ibm_bad_key"), "scene", std::string(kSmallScene) + "resolutoin: 8\n",
+                       {"scene.yaml:7:1 (resolutoin): got 'resolutoin', expected one of the keys"});
 }
 
 TEST(IbmCli, BadValuesNameTheKeyAndTheExpectation) {
@@ -57,21 +65,13 @@ TEST(IbmCli, BadValuesNameTheKeyAndTheExpectation) {
 }
 
 TEST(IbmCli, ADomainTooSmallForTheBodyIsRefused) {
-  const auto dir = make_temp_directory("ibm_small_domain");
-  const auto scene = write_file(dir, "scene.yaml", "body: {sphere: {diameter: 1}}\nflow: {reynolds: 20}\ndomain: {upstream: 0.5}\n");
-  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_NE(result.err.find("domain.upstream/downstream"), std::string::npos) << result.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  expect_scene_refused(make_temp_directory("ibm_small_domain"), "scene",
+                       "body: {sphere: {diameter: 1}}\nflow: {reynolds: 20}\ndomain: {upstream: 0.5}\n", {"domain.upstream/downstream"});
 }
 
 TEST(IbmCli, AMisspeltPetscOptionIsRefused) {
-  const auto dir = make_temp_directory("ibm_bad_option");
-  const auto scene = write_file(dir, "scene.yaml", kSmallScene);
-  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/out -ibm_pressure_ksp_rtoll 1e-3");
-  EXPECT_EQ(result.exit_status, 2);
-  EXPECT_NE(result.err.find("-ibm_pressure_ksp_rtoll: got '1e-3'"), std::string::npos) << result.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/out"));
+  expect_scene_refused(make_temp_directory("ibm_bad_option"), "scene", kSmallScene, {"-ibm_pressure_ksp_rtoll: got '1e-3'"},
+                       "-ibm_pressure_ksp_rtoll 1e-3");
 }
 
 TEST(IbmCli, AShortRunWritesAConsistentSummaryHistoryAndFields) {
@@ -239,19 +239,12 @@ TEST(IbmCli, AWakePerturbationActsFromItsStartOnlyAndABadOneIsRefused) {
   const auto summary = nlohmann::json::parse(read_text(dir + "/pushed/summary.json"));
   EXPECT_EQ(summary["scene"]["perturbation"]["acceleration"][1].get<double>(), 0.5);
 
-  const auto bad = write_file(dir, "bad.yaml", std::string(kSmallScene) +
-      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [0.5, -0.5, -0.5], high: [1.5, -0.6, 0.5]}}\n");
-  const auto refused = run_clumpflow("ibm " + bad + " -o " + dir + "/bad --quiet");
-  EXPECT_EQ(refused.exit_status, 2);
-  EXPECT_NE(refused.err.find("(perturbation.region.high)"), std::string::npos) << refused.err;
-  EXPECT_NE(refused.err.find("a corner above 'low' on every axis"), std::string::npos) << refused.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
-  const auto outside = write_file(dir, "outside.yaml", std::string(kSmallScene) +
-      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [20, 0, 0], high: [21, 1, 1]}}\n");
-  const auto nowhere = run_clumpflow("ibm " + outside + " -o " + dir + "/outside --quiet");
-  EXPECT_EQ(nowhere.exit_status, 2);
-  EXPECT_NE(nowhere.err.find("outside.yaml:perturbation.region: got 'low 20 0 0, high 21 1 1', expected a box holding interior faces"), std::string::npos) << nowhere.err;
-  EXPECT_FALSE(std::filesystem::exists(dir + "/outside"));
+  expect_scene_refused(dir, "bad", std::string(kSmallScene) +
+      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [0.5, -0.5, -0.5], high: [1.5, -0.6, 0.5]}}\n",
+      {"(perturbation.region.high)", "a corner above 'low' on every axis"});
+  expect_scene_refused(dir, "outside", std::string(kSmallScene) +
+      "perturbation: {start: 0.5, duration: 0.2, acceleration: [0, 0.5, 0], region: {low: [20, 0, 0], high: [21, 1, 1]}}\n",
+      {"outside.yaml:perturbation.region: got 'low 20 0 0, high 21 1 1', expected a box holding interior faces"});
 }
 
 // end.minimum_time: a steady run that meets its (loose) tolerance early goes on to the first check at or after it.
@@ -269,10 +262,8 @@ TEST(IbmCli, ASteadyRunDoesNotConvergeBeforeItsMinimumTime) {
   EXPECT_LT(a["run"]["simulated_time"].get<double>(), 1.1);
   // checks every 0.2 (every 3 steps of 1/15): the first at or after 1.1 is t = 1.2
   EXPECT_NEAR(b["run"]["simulated_time"].get<double>(), 1.2, 1e-9);
-  const auto bad = write_file(dir, "bad.yaml", base + "end: {max_time: 2.0, minimum_time: 2.5}\n");
-  const auto refused = run_clumpflow("ibm " + bad + " -o " + dir + "/bad --quiet");
-  EXPECT_EQ(refused.exit_status, 2);
-  EXPECT_NE(refused.err.find("(end.minimum_time): got '2.5', expected a time before max_time = 2"), std::string::npos) << refused.err;
+  expect_scene_refused(dir, "bad", base + "end: {max_time: 2.0, minimum_time: 2.5}\n",
+                       {"(end.minimum_time): got '2.5', expected a time before max_time = 2"});
 }
 
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
