@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem_scene/scene.hpp"
@@ -260,33 +262,25 @@ TEST(SceneReader, CylinderRegionIsReadAndRefusedWhereItCannotHoldTheClump) {
     EXPECT_TRUE(dem::region_contains(cylinder, engine.particles().position[i], 1e-3 - 1e-15)) << i;
 
   const std::string good = "axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 1]";
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.06], height: 1}"))
-                .find("(insertion[0].region.cylinder.height): got 'height', expected one of the keys axis_point, "
-                      "axis_direction, radius, axial_range"),
-            std::string::npos);
-  EXPECT_NE(error_of(scene_with(box, "region: {cylinder: {" + good + ", radius: 0.008, axial_range: [0, 1]}, low: [0, 0, 0]}"))
-                .find("(insertion[0].region.low): got 'low', expected one of the keys cylinder"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 0], radius: 0.008, axial_range: [0, 1]}"))
-                .find("(insertion[0].region.cylinder.axis_direction): got '[0, 0, 0]', expected a non-zero direction"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.001, axial_range: [0.01, 0.06]}"))
-                .find("(insertion[0].region.cylinder.radius): got '0.001', expected a radius larger than the bounding "
-                      "radius 0.001 m of 'bead'"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: -0.008, axial_range: [0.01, 0.06]}"))
-                .find("(insertion[0].region.cylinder.radius): got '-0.008', expected a number > 0"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.06, 0.01]}"))
-                .find("(insertion[0].region.cylinder.axial_range): got '[0.06, 0.01]', expected [min, max] with min < max"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.0115]}"))
-                .find("(insertion[0].region.cylinder.axial_range): got '[0.01, 0.0115]', expected a range at least 2 × "
-                      "the bounding radius 0.001 m of 'bead' long"),
-            std::string::npos);
-  EXPECT_NE(error_of(with_cylinder("{" + good + ", axial_range: [0.01, 0.06]}"))
-                .find("expected the key 'insertion[0].region.cylinder.radius'"),
-            std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> refusals = {  // scene text, what the message must say
+      {with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.06], height: 1}"),
+       "(insertion[0].region.cylinder.height): got 'height', expected one of the keys axis_point, axis_direction, radius, axial_range"},
+      {scene_with(box, "region: {cylinder: {" + good + ", radius: 0.008, axial_range: [0, 1]}, low: [0, 0, 0]}"),
+       "(insertion[0].region.low): got 'low', expected one of the keys cylinder"},
+      {with_cylinder("{axis_point: [0.01, 0.01, 0], axis_direction: [0, 0, 0], radius: 0.008, axial_range: [0, 1]}"),
+       "(insertion[0].region.cylinder.axis_direction): got '[0, 0, 0]', expected a non-zero direction"},
+      {with_cylinder("{" + good + ", radius: 0.001, axial_range: [0.01, 0.06]}"),
+       "(insertion[0].region.cylinder.radius): got '0.001', expected a radius larger than the bounding radius 0.001 m of 'bead'"},
+      {with_cylinder("{" + good + ", radius: -0.008, axial_range: [0.01, 0.06]}"),
+       "(insertion[0].region.cylinder.radius): got '-0.008', expected a number > 0"},
+      {with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.06, 0.01]}"),
+       "(insertion[0].region.cylinder.axial_range): got '[0.06, 0.01]', expected [min, max] with min < max"},
+      {with_cylinder("{" + good + ", radius: 0.008, axial_range: [0.01, 0.0115]}"),
+       "(insertion[0].region.cylinder.axial_range): got '[0.01, 0.0115]', expected a range at least 2 × the bounding radius 0.001 m of 'bead' long"},
+      {with_cylinder("{" + good + ", axial_range: [0.01, 0.06]}"),
+       "expected the key 'insertion[0].region.cylinder.radius'"},
+  };
+  for (const auto& [text, message] : refusals) EXPECT_NE(error_of(text).find(message), std::string::npos) << message;
   EXPECT_NE(error_of(scene_with(box, "region: [0, 0, 0]")).find("(insertion[0].region): got '"), std::string::npos);
 }
 
