@@ -311,37 +311,37 @@ TEST(SceneReader, RateInsertionsAreReadAndBadValuesRefused) {
 
   const auto refusal = [&](const std::string& entry_text) { return error_of(scene_with(count, entry_text)); };
   const std::string pair = "  - template: pair\n";
-  EXPECT_NE(refusal(pair + "    rate: 0\n    interval: 0.1\n").find("(insertion[1].rate): got '0', expected a number > 0"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    rate: -5\n    interval: 0.1\n").find("(insertion[1].rate): got '-5', expected a number > 0"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0\n").find("(insertion[1].interval): got '0', expected a number > 0"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    rate: 10\n").find("expected the key 'insertion[1].interval'"), std::string::npos);
-  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0.1\n    start: 0.5\n    end: 0.2\n")
-                .find("(insertion[1].end): got '0.2', expected an end time >= start (0.5 s)"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    rate: 10\n    interval: 0.1\n    start: -1\n").find("(insertion[1].start): got '-1', expected a number >= 0"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    count: 5\n    rate: 10\n    interval: 0.1\n").find("(insertion[1].rate): got '10', expected no 'rate' beside 'count'"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair + "    count: 5\n    interval: 0.1\n").find("(insertion[1].interval): got '0.1', expected no 'interval' with 'count'"),
-            std::string::npos);
-  EXPECT_NE(refusal(pair).find("(insertion[1]): got 'no 'count' or 'rate'', expected the key 'count'"), std::string::npos);
-  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 1}, {name: ball, fraction: 1}]\n    rate: 10\n    interval: 0.1\n")
-                .find("(insertion[1].templates[1].name): got 'ball', expected a template defined under templates"),
-            std::string::npos);
-  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: -1}]\n    rate: 10\n    interval: 0.1\n")
-                .find("(insertion[1].templates[0].fraction): got '-1', expected a number >= 0"),
-            std::string::npos);
-  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 0}]\n    count: 5\n").find("(insertion[1].templates): got '"),
-            std::string::npos);
-  EXPECT_NE(refusal("  - templates: [{name: bead, fraction: 1}, {name: bead, fraction: 2}]\n    count: 5\n")
-                .find("(insertion[1].templates[1].name): got 'bead', expected each template once"),
-            std::string::npos);
-  EXPECT_NE(refusal("  - template: bead\n    templates: [{name: bead, fraction: 1}]\n    count: 5\n")
-                .find("(insertion[1].templates): got '"),
-            std::string::npos);
+  const std::vector<std::pair<std::string, std::string>> refusals = {  // entry text, what the message must say
+      {pair + "    rate: 0\n    interval: 0.1\n",
+       "(insertion[1].rate): got '0', expected a number > 0"},
+      {pair + "    rate: -5\n    interval: 0.1\n",
+       "(insertion[1].rate): got '-5', expected a number > 0"},
+      {pair + "    rate: 10\n    interval: 0\n",
+       "(insertion[1].interval): got '0', expected a number > 0"},
+      {pair + "    rate: 10\n",
+       "expected the key 'insertion[1].interval'"},
+      {pair + "    rate: 10\n    interval: 0.1\n    start: 0.5\n    end: 0.2\n",
+       "(insertion[1].end): got '0.2', expected an end time >= start (0.5 s)"},
+      {pair + "    rate: 10\n    interval: 0.1\n    start: -1\n",
+       "(insertion[1].start): got '-1', expected a number >= 0"},
+      {pair + "    count: 5\n    rate: 10\n    interval: 0.1\n",
+       "(insertion[1].rate): got '10', expected no 'rate' beside 'count'"},
+      {pair + "    count: 5\n    interval: 0.1\n",
+       "(insertion[1].interval): got '0.1', expected no 'interval' with 'count'"},
+      {pair,
+       "(insertion[1]): got 'no 'count' or 'rate'', expected the key 'count'"},
+      {"  - templates: [{name: bead, fraction: 1}, {name: ball, fraction: 1}]\n    rate: 10\n    interval: 0.1\n",
+       "(insertion[1].templates[1].name): got 'ball', expected a template defined under templates"},
+      {"  - templates: [{name: bead, fraction: -1}]\n    rate: 10\n    interval: 0.1\n",
+       "(insertion[1].templates[0].fraction): got '-1', expected a number >= 0"},
+      {"  - templates: [{name: bead, fraction: 0}]\n    count: 5\n",
+       "(insertion[1].templates): got '"},
+      {"  - templates: [{name: bead, fraction: 1}, {name: bead, fraction: 2}]\n    count: 5\n",
+       "(insertion[1].templates[1].name): got 'bead', expected each template once"},
+      {"  - template: bead\n    templates: [{name: bead, fraction: 1}]\n    count: 5\n",
+       "(insertion[1].templates): got '"},
+  };
+  for (const auto& [entry_text, message] : refusals) EXPECT_NE(refusal(entry_text).find(message), std::string::npos) << message;
   // a distribution at t = 0: both templates placed, in one request
   const dem::Engine mixed = build_engine(read_scene(write_scene(
       scene_with(count, "  - templates: [{name: bead, fraction: 1}, {name: pair, fraction: 1}]\n    count: 6\n"))));
