@@ -21,7 +21,9 @@ StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 
                                  PETSC_DECIDE, PETSC_DECIDE, 0, 0, 1, 0, DMSTAG_STENCIL_BOX, 2, nullptr, nullptr, nullptr, &face_dm_));
   CLUMPFLOW_PETSC(DMSetUp(face_dm_));
   // matrices and cell data need only the 7-point star: DMs of the same decomposition with that stencil, so
-  // DMCreateMatrix preallocates 7 (cells) or 7 (faces) entries per row, not the 125 of the data stencil
+  // DMCreateMatrix preallocates 7 (cells) or 21 (faces: every face of the 7 star cells) entries per row, not the
+  // 125 of the data stencil; preallocation only, so no explicit zeros stay in the face matrices (the Helmholtz
+  // operator sets 7 per row; the 14 zeros had tripled its MatMult cost and entered GAMG's aggregation graph)
   const PetscInt *lx = nullptr, *ly = nullptr, *lz = nullptr;
   CLUMPFLOW_PETSC(DMStagGetOwnershipRanges(face_dm_, &lx, &ly, &lz));
   PetscInt ranks[3] = {0, 0, 0};
@@ -29,9 +31,11 @@ StaggeredLayout::StaggeredLayout(MPI_Comm comm, const std::array<StretchedAxis, 
   CLUMPFLOW_PETSC(DMStagCreate3d(comm, bx, by, bz, cells(0), cells(1), cells(2), ranks[0], ranks[1],
                                  ranks[2], 0, 0, 1, 0, DMSTAG_STENCIL_STAR, 1, lx, ly, lz, &face_matrix_dm_));
   CLUMPFLOW_PETSC(DMSetUp(face_matrix_dm_));
+  CLUMPFLOW_PETSC(DMSetMatrixPreallocateOnly(face_matrix_dm_, PETSC_TRUE));
   CLUMPFLOW_PETSC(DMStagCreate3d(comm, bx, by, bz, cells(0), cells(1), cells(2), ranks[0], ranks[1],
                                  ranks[2], 0, 0, 0, 1, DMSTAG_STENCIL_STAR, 1, lx, ly, lz, &cell_dm_));
   CLUMPFLOW_PETSC(DMSetUp(cell_dm_));
+  CLUMPFLOW_PETSC(DMSetMatrixPreallocateOnly(cell_dm_, PETSC_TRUE));
   CLUMPFLOW_PETSC(DMStagGetCorners(face_dm_, &owned_.begin[0], &owned_.begin[1], &owned_.begin[2], &owned_.count[0], &owned_.count[1],
                                    &owned_.count[2], &owned_.extra[0], &owned_.extra[1], &owned_.extra[2]));
   for (int d = 0; d < 3; ++d) CLUMPFLOW_PETSC(DMStagGetLocationSlot(face_dm_, low_face_location(d), 0, &face_slots_[static_cast<std::size_t>(d)]));

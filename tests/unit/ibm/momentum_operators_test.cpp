@@ -94,3 +94,27 @@ TEST(MomentumOperators, TruncationErrorIsSecondOrderUnderRefinement) {
     }
   }
 }
+
+// The viscous operator couples a face to its six neighbours of the same direction: at most 7 stored entries per
+// row and none of them zero (the face DM's star preallocates 21 per row; zeros kept there had tripled MatMult).
+TEST(MomentumOperators, TheHelmholtzMatrixStoresOnlyItsSevenPointStencil) {
+  const auto axis = ibm::make_stretched_axis({0.0, 1.0, 0.25, 0.75, 0.125, 1.2}, "x");
+  const ibm::StaggeredLayout layout(PETSC_COMM_SELF, {axis, axis, axis});
+  Mat a = ibm::assemble_helmholtz(layout, 0.3);
+  PetscInt begin = 0, end = 0;
+  MatGetOwnershipRange(a, &begin, &end);
+  PetscInt widest = 0, zeros = 0, interior_rows = 0;
+  for (PetscInt row = begin; row < end; ++row) {
+    PetscInt count = 0;
+    const PetscScalar* values = nullptr;
+    MatGetRow(a, row, &count, nullptr, &values);
+    widest = std::max(widest, count);
+    interior_rows += count == 7;
+    for (PetscInt k = 0; k < count; ++k) zeros += values[k] == 0.0;
+    MatRestoreRow(a, row, &count, nullptr, &values);
+  }
+  MatDestroy(&a);
+  EXPECT_EQ(widest, 7);
+  EXPECT_GT(interior_rows, 0);
+  EXPECT_EQ(zeros, 0);
+}
