@@ -9,6 +9,7 @@ add_library(clumpflow_ibm
   src/flow_boundaries.cpp
   src/momentum_operators.cpp
   src/fractional_step.cpp
+  src/time_step.cpp
   src/wake_perturbation.cpp
   src/marker_transfer.cpp
   src/direct_forcing.cpp

@@ -26,6 +26,7 @@
 #include "clumpflow/ibm/run_guards.hpp"
 #include "clumpflow/ibm/run_resume.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/ibm/time_step.hpp"
 #include "clumpflow/ibm/wake_perturbation.hpp"
 
 namespace clumpflow::ibm {
@@ -101,7 +102,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   const bool periodic = scene.domain.periodic_lateral;
   const StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes, {false, periodic, periodic});
   const double nu = 1.0 / scene.reynolds, speed = 1.0;
-  const double dt = scene.cfl * grid.spacing / speed;  // CFL on the free stream; viscous term implicit (Crank-Nicolson)
+  const TimeStep time_step = choose_time_step(scene.cfl, scene.viscous_number_max, grid.spacing, speed, nu);
+  const double dt = time_step.dt;
   FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic));
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
   solver.set_body(&forcing);
@@ -125,16 +127,16 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
 
   std::filesystem::create_directories(options.output_directory);
   ForceHistory history(options.output_directory / "forces.csv", root, resumed ? resumed->steps : -1);
-  const double viscous_number = dt * nu / (grid.spacing * grid.spacing);
   if (root) {
     std::fprintf(stderr,
                  "clumpflow ibm: built fluid grid + fixed body (no DEM, no void fraction)\n"
                  "  body %s: d_V = %.6g, %zu markers, exposed surface %.4f d_V^2\n"
                  "  grid %zu x %zu x %zu = %zu cells, h = d_V/%.4g, body in uniform cells: %s, blockage %.4f%%\n"
-                 "  Re = %.6g, dt = %.5g d_V/U, CFL(U) = %.3g, viscous number nu dt/h^2 = %.3g (implicit), %d ranks\n",
+                 "  Re = %.6g, dt = %.5g d_V/U, CFL(U) = %.3g, viscous number nu dt/h^2 = %.3g (implicit; dt set by the %s), %d ranks\n",
                  scene.body.description.c_str(), body.volume_equivalent_diameter, body.markers.size(), body.surface_area,
                  grid.axes[0].cell_count(), grid.axes[1].cell_count(), grid.axes[2].cell_count(), grid.cell_count, scene.resolution,
-                 grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, scene.cfl, viscous_number, ranks);
+                 grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, scene.cfl, time_step.viscous_number,
+                 time_step.viscous_limited ? "viscous-number cap" : "CFL number", ranks);
   }
 
   // --- initial state: the free stream everywhere, or the checkpoint's ---
@@ -281,7 +283,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                                          grid.axes[1].stretch_ratio_high}},
                 {"body_in_uniform_cells", grid.body_in_uniform_cells},
                 {"blockage_ratio", grid.blockage_ratio}}},
-      {"time_step", {{"dt", dt}, {"cfl_free_stream", scene.cfl}, {"viscous_number", viscous_number}}},
+      {"time_step", {{"dt", dt}, {"cfl_free_stream", dt * speed / grid.spacing}, {"viscous_number", time_step.viscous_number},
+                     {"limited_by", limit_name(time_step)}}},
       {"results", results},
       {"run", {{"ranks", ranks},
                {"resumed_from_step", resumed ? Json(resumed->steps) : Json(nullptr)},

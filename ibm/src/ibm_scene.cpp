@@ -148,8 +148,9 @@ IbmScene read_ibm_scene(const SceneNode& root, bool require_flow) {
   if (const auto domain = root.optional("domain")) read_domain(*domain, scene.domain);
   if (const auto resolution = root.optional("resolution")) scene.resolution = resolution->as_number_in(2.0, 256.0);
   if (const auto time = root.optional("time")) {
-    time->allow_only({"cfl"});
+    time->allow_only({"cfl", "viscous_number_max"});
     if (const auto cfl = time->optional("cfl")) scene.cfl = cfl->as_number_in(1e-4, 1.0);
+    if (const auto cap = time->optional("viscous_number_max")) scene.viscous_number_max = cap->as_number_in(0.01, 1e6);
   }
   if (const auto end = root.optional("end")) read_end(*end, scene.end);
   if (const auto forcing = root.optional("forcing")) read_forcing(*forcing, scene);

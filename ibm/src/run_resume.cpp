@@ -43,6 +43,7 @@ nlohmann::ordered_json scene_echo(const IbmScene& scene) {
                         {"margin", scene.domain.margin}, {"wake", scene.domain.wake}, {"stretch_ratio", scene.domain.stretch_ratio},
                         {"lateral_boundary", scene.domain.periodic_lateral ? "periodic" : "free_slip"}}},
             {"cfl", scene.cfl},
+            {"viscous_number_max", scene.viscous_number_max},
             {"end", {{"mode", scene.end.mode == EndMode::steady ? "steady" : "unsteady"}, {"max_time", scene.end.max_time},
                      {"tolerance", scene.end.tolerance}, {"check_interval", scene.end.check_interval},
                      {"minimum_window", scene.end.minimum_window}, {"minimum_time", scene.end.minimum_time}}},

@@ -46,9 +46,10 @@ def scene(body, angle, half_width, resolution, time_step):
     # steady check alone stopped L = 9 at t = 1.5, on the overshoot), at most three of them (at least t = 12; the
     # broadside spheroid's last 0.1 % creeps on for longer and is quoted as its remaining-transient uncertainty)
     viscous_time = half_width * half_width * REYNOLDS
+    # one dt for every grid, so the viscous-number cap (default 8, docs/ibm.md) is lifted: nu dt/h^2 = 8, 18, 32
     return (f"body:\n{BODIES[body]}flow: {{reynolds: {REYNOLDS}, angle: {angle}}}\n"
             + domain_block(half_width, half_width, half_width, 1.2)
-            + f"resolution: {resolution}\ntime: {{cfl: {time_step * resolution:g}}}\n"
+            + f"resolution: {resolution}\ntime: {{cfl: {time_step * resolution:g}, viscous_number_max: 1.0e6}}\n"
             + f"end: {{mode: steady, max_time: {max(12.0, 3.0 * viscous_time):g}, minimum_time: {viscous_time:g}, "
             f"tolerance: 5.0e-4, check_interval: 0.5}}\n")
 

@@ -266,6 +266,28 @@ TEST(IbmCli, ASteadyRunDoesNotConvergeBeforeItsMinimumTime) {
                        {"(end.minimum_time): got '2.5', expected a time before max_time = 2"});
 }
 
+// time.viscous_number_max: at Re 0.1 and h = d_V/6 the CFL limit 0.4 h/U = 1/15 would give nu dt/h^2 = 24; the
+// default cap 8 sets dt = 8 h^2/nu = 8/360, and a cap of 1e6 gives the CFL step back.
+TEST(IbmCli, AStokesFlowRunTakesTheViscousNumberCapAsItsTimeStep) {
+  const auto dir = make_temp_directory("ibm_viscous_cap");
+  std::string base = std::string(kSmallScene).replace(std::string(kSmallScene).find("end: {"), std::string::npos, "");
+  base.replace(base.find("reynolds: 20"), 12, "reynolds: 0.1");
+  const auto capped = write_file(dir, "capped.yaml", base + "end: {max_time: 0.1}\n");
+  const auto uncapped = write_file(dir, "uncapped.yaml", base + "time: {viscous_number_max: 1.0e6}\nend: {max_time: 0.1}\n");
+  ASSERT_EQ(run_clumpflow("ibm " + capped + " -o " + dir + "/capped --quiet").exit_status, 0);
+  ASSERT_EQ(run_clumpflow("ibm " + uncapped + " -o " + dir + "/uncapped --quiet").exit_status, 0);
+  const auto a = nlohmann::json::parse(read_text(dir + "/capped/summary.json"));
+  const auto b = nlohmann::json::parse(read_text(dir + "/uncapped/summary.json"));
+  EXPECT_NEAR(a["time_step"]["dt"].get<double>(), 8.0 / 360.0, 1e-15);
+  EXPECT_NEAR(a["time_step"]["viscous_number"].get<double>(), 8.0, 1e-12);
+  EXPECT_EQ(a["time_step"]["limited_by"], "viscous_number");
+  EXPECT_EQ(a["run"]["steps"].get<int>(), 5);  // ceil(0.1 / 0.0222)
+  EXPECT_NEAR(b["time_step"]["dt"].get<double>(), 0.4 / 6.0, 1e-15);
+  EXPECT_EQ(b["time_step"]["limited_by"], "cfl");
+  expect_scene_refused(dir, "bad", base + "time: {viscous_number_max: 0}\nend: {max_time: 0.1}\n",
+                       {"(time.viscous_number_max): got '0'"});
+}
+
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
   const auto dir = make_temp_directory("ibm_unstable");

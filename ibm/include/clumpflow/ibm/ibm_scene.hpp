@@ -61,6 +61,7 @@ struct IbmScene {
   IbmDomainSpec domain;
   double resolution = 16.0;   ///< d_V / h
   double cfl = 0.4;           ///< U dt / h
+  double viscous_number_max = 8.0;  ///< cap on nu dt / h^2 (time_step.hpp)
   IbmEndSpec end;
   int forcing_iterations = 2;       ///< multi-direct forcing iterations (Breugem 2012 uses 2)
   double marker_retraction = 0.3;   ///< inward marker shift, in h (Breugem 2012: 0.3 h for spheres)
