@@ -135,7 +135,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                  "  Re = %.6g, dt = %.5g d_V/U, CFL(U) = %.3g, viscous number nu dt/h^2 = %.3g (implicit; dt set by the %s), %d ranks\n",
                  scene.body.description.c_str(), body.volume_equivalent_diameter, body.markers.size(), body.surface_area,
                  grid.axes[0].cell_count(), grid.axes[1].cell_count(), grid.axes[2].cell_count(), grid.cell_count, scene.resolution,
-                 grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, scene.cfl, time_step.viscous_number,
+                 grid.body_in_uniform_cells ? "yes" : "no", 100.0 * grid.blockage_ratio, scene.reynolds, dt, time_step.cfl, time_step.viscous_number,
                  time_step.viscous_limited ? "viscous-number cap" : "CFL number", ranks);
   }
 
@@ -283,7 +283,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                                          grid.axes[1].stretch_ratio_high}},
                 {"body_in_uniform_cells", grid.body_in_uniform_cells},
                 {"blockage_ratio", grid.blockage_ratio}}},
-      {"time_step", {{"dt", dt}, {"cfl_free_stream", dt * speed / grid.spacing}, {"viscous_number", time_step.viscous_number},
+      {"time_step", {{"dt", dt}, {"cfl_free_stream", time_step.cfl}, {"viscous_number", time_step.viscous_number},
                      {"limited_by", limit_name(time_step)}}},
       {"results", results},
       {"run", {{"ranks", ranks},

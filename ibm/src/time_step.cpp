@@ -11,6 +11,7 @@ TimeStep choose_time_step(double cfl, double viscous_number_max, double spacing,
   step.dt = std::min(convective, viscous);
   step.viscous_limited = viscous < convective;
   step.viscous_number = kinematic_viscosity * step.dt / (spacing * spacing);
+  step.cfl = speed * step.dt / spacing;
   return step;
 }
 

@@ -48,6 +48,16 @@ void expect_scene_refused(const std::string& dir, const std::string& name, const
   EXPECT_FALSE(std::filesystem::exists(dir + "/" + name)) << name;
 }
 
+/// Writes `text` to DIR/NAME.yaml, runs `ibm` on it into DIR/NAME and returns its summary.json (null, and a failed
+/// expectation, if the run does not succeed).
+nlohmann::json run_scene(const std::string& dir, const std::string& name, const std::string& text) {
+  const auto scene = write_file(dir, name + ".yaml", text);
+  const auto result = run_clumpflow("ibm " + scene + " -o " + dir + "/" + name + " --quiet");
+  EXPECT_EQ(result.exit_status, 0) << name << ": " << result.err;
+  if (result.exit_status != 0) return nullptr;
+  return nlohmann::json::parse(read_text(dir + "/" + name + "/summary.json"));
+}
+
 TEST(IbmCli, UnknownSceneKeyIsRefusedWithItsLineAndNothingIsWritten) {
   expect_scene_refused(make_temp_directory("ibm_bad_key"), "scene", std::string(kSmallScene) + "resolutoin: 8\n",
                        {"scene.yaml:7:1 (resolutoin): got 'resolutoin', expected one of the keys"});
@@ -251,12 +261,9 @@ TEST(IbmCli, AWakePerturbationActsFromItsStartOnlyAndABadOneIsRefused) {
 TEST(IbmCli, ASteadyRunDoesNotConvergeBeforeItsMinimumTime) {
   const auto dir = make_temp_directory("ibm_minimum_time");
   const std::string base = std::string(kSmallScene).replace(std::string(kSmallScene).find("end: {"), std::string::npos, "");
-  const auto early = write_file(dir, "early.yaml", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5}\n");
-  const auto late = write_file(dir, "late.yaml", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5, minimum_time: 1.1}\n");
-  ASSERT_EQ(run_clumpflow("ibm " + early + " -o " + dir + "/early --quiet").exit_status, 0);
-  ASSERT_EQ(run_clumpflow("ibm " + late + " -o " + dir + "/late --quiet").exit_status, 0);
-  const auto a = nlohmann::json::parse(read_text(dir + "/early/summary.json"));
-  const auto b = nlohmann::json::parse(read_text(dir + "/late/summary.json"));
+  const auto a = run_scene(dir, "early", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5}\n");
+  const auto b = run_scene(dir, "late", base + "end: {max_time: 2.0, check_interval: 0.2, tolerance: 0.5, minimum_time: 1.1}\n");
+  ASSERT_FALSE(a.is_null() || b.is_null());
   EXPECT_EQ(a["status"], "converged");
   EXPECT_EQ(b["status"], "converged");
   EXPECT_LT(a["run"]["simulated_time"].get<double>(), 1.1);
@@ -272,12 +279,9 @@ TEST(IbmCli, AStokesFlowRunTakesTheViscousNumberCapAsItsTimeStep) {
   const auto dir = make_temp_directory("ibm_viscous_cap");
   std::string base = std::string(kSmallScene).replace(std::string(kSmallScene).find("end: {"), std::string::npos, "");
   base.replace(base.find("reynolds: 20"), 12, "reynolds: 0.1");
-  const auto capped = write_file(dir, "capped.yaml", base + "end: {max_time: 0.1}\n");
-  const auto uncapped = write_file(dir, "uncapped.yaml", base + "time: {viscous_number_max: 1.0e6}\nend: {max_time: 0.1}\n");
-  ASSERT_EQ(run_clumpflow("ibm " + capped + " -o " + dir + "/capped --quiet").exit_status, 0);
-  ASSERT_EQ(run_clumpflow("ibm " + uncapped + " -o " + dir + "/uncapped --quiet").exit_status, 0);
-  const auto a = nlohmann::json::parse(read_text(dir + "/capped/summary.json"));
-  const auto b = nlohmann::json::parse(read_text(dir + "/uncapped/summary.json"));
+  const auto a = run_scene(dir, "capped", base + "end: {max_time: 0.1}\n");
+  const auto b = run_scene(dir, "uncapped", base + "time: {viscous_number_max: 1.0e6}\nend: {max_time: 0.1}\n");
+  ASSERT_FALSE(a.is_null() || b.is_null());
   EXPECT_NEAR(a["time_step"]["dt"].get<double>(), 8.0 / 360.0, 1e-15);
   EXPECT_NEAR(a["time_step"]["viscous_number"].get<double>(), 8.0, 1e-12);
   EXPECT_EQ(a["time_step"]["limited_by"], "viscous_number");

@@ -10,6 +10,7 @@ TEST(IbmTimeStep, TheCflLimitSetsDtAtModerateReynoldsNumbers) {
   const auto step = choose_time_step(0.4, 8.0, 1.0 / 16.0, 1.0, 0.01);
   EXPECT_DOUBLE_EQ(step.dt, 0.025);
   EXPECT_DOUBLE_EQ(step.viscous_number, 0.064);
+  EXPECT_DOUBLE_EQ(step.cfl, 0.4);
   EXPECT_FALSE(step.viscous_limited);
   EXPECT_EQ(limit_name(step), "cfl");
 }
@@ -19,6 +20,7 @@ TEST(IbmTimeStep, TheViscousCapSetsDtInStokesFlow) {
   const auto step = choose_time_step(0.4, 8.0, 1.0 / 8.0, 1.0, 10.0);
   EXPECT_DOUBLE_EQ(step.dt, 0.0125);
   EXPECT_DOUBLE_EQ(step.viscous_number, 8.0);
+  EXPECT_DOUBLE_EQ(step.cfl, 0.1);
   EXPECT_TRUE(step.viscous_limited);
   EXPECT_EQ(limit_name(step), "viscous_number");
 }
