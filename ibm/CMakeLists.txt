@@ -3,6 +3,9 @@ add_library(clumpflow_ibm
   src/stretched_grid.cpp
   src/petsc_check.cpp
   src/staggered_layout.cpp
+  src/pressure_boundaries.cpp
+  src/cell_coarsening.cpp
+  src/cell_multigrid.cpp
   src/pressure_poisson.cpp
   src/mac_operators.cpp
   src/projection.cpp

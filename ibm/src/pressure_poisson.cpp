@@ -1,15 +1,21 @@
 #include "clumpflow/ibm/pressure_poisson.hpp"
 
+#include <string>
+
+#include "clumpflow/core/input_error.hpp"
 #include "clumpflow/ibm/petsc_check.hpp"
 #include "clumpflow/ibm/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
 
-bool PressureBoundaries::all_neumann() const {
-  for (const auto& axis : face)
-    for (const auto side : axis)
-      if (side != PressureBoundary::neumann) return false;
-  return true;
+PressureMultigrid multigrid_choice() {
+  char value[64] = "";
+  PetscBool given = PETSC_FALSE;
+  CLUMPFLOW_PETSC(PetscOptionsGetString(nullptr, "ibm_pressure_", "-multigrid", value, sizeof value, &given));
+  const std::string choice = given ? value : "geometric";
+  if (choice == "geometric") return PressureMultigrid::geometric;
+  if (choice == "algebraic") return PressureMultigrid::algebraic;
+  throw_input_error("command line", "-ibm_pressure_multigrid", choice, "geometric or algebraic");
 }
 
 PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance)
@@ -23,12 +29,17 @@ PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBo
   CLUMPFLOW_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc = nullptr;
   CLUMPFLOW_PETSC(KSPGetPC(ksp_, &pc));
-  CLUMPFLOW_PETSC(PCSetType(pc, PCGAMG));
-  // Drop graph edges weaker than 0.02 when aggregating (PETSc's -pc_gamg_threshold; default -1 keeps all): on the
-  // stretched grids the weak couplings of long cells otherwise give poor aggregates (PetIBM sphere grid, Re 100,
-  // D/h 16, one rank: 12.1 instead of 20.3 iterations and 0.78 instead of 0.89 s per step, c_D equal to 9 digits).
-  PetscReal threshold[] = {0.02};
-  CLUMPFLOW_PETSC(PCGAMGSetThreshold(pc, threshold, 1));
+  if (multigrid_choice() == PressureMultigrid::geometric) {
+    hierarchy_ = std::make_unique<CellMultigrid>(layout_, boundaries_);
+    hierarchy_->configure(pc, boundaries_.all_neumann());
+  } else {
+    CLUMPFLOW_PETSC(PCSetType(pc, PCGAMG));
+    // Drop graph edges weaker than 0.02 when aggregating (PETSc's -pc_gamg_threshold; default -1 keeps all): on the
+    // stretched grids the weak couplings of long cells otherwise give poor aggregates (PetIBM sphere grid, Re 100,
+    // D/h 16, one rank: 12.1 instead of 20.3 iterations and 0.78 instead of 0.89 s per step, c_D equal to 9 digits).
+    PetscReal threshold[] = {0.02};
+    CLUMPFLOW_PETSC(PCGAMGSetThreshold(pc, threshold, 1));
+  }
   CLUMPFLOW_PETSC(KSPSetTolerances(ksp_, relative_tolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));  // relative tolerance
   // on the true residual, so "divergence-free to rtol" holds for the volume-weighted divergence itself
   CLUMPFLOW_PETSC(KSPSetNormType(ksp_, KSP_NORM_UNPRECONDITIONED));

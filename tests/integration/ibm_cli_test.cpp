@@ -84,6 +84,11 @@ TEST(IbmCli, AMisspeltPetscOptionIsRefused) {
                        "-ibm_pressure_ksp_rtoll 1e-3");
 }
 
+TEST(IbmCli, AnUnknownPressureMultigridIsRefused) {
+  expect_scene_refused(make_temp_directory("ibm_bad_multigrid"), "scene", kSmallScene,
+                       {"-ibm_pressure_multigrid: got 'geometrix', expected geometric or algebraic"}, "-ibm_pressure_multigrid geometrix");
+}
+
 TEST(IbmCli, AShortRunWritesAConsistentSummaryHistoryAndFields) {
   const auto dir = make_temp_directory("ibm_run");
   const auto scene = write_file(dir, "scene.yaml", std::string(kSmallScene) + "output: {fields: true}\n");

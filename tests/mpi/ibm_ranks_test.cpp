@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "../unit/ibm/cell_multigrid_checks.hpp"
 #include "../unit/ibm/poisson_test_problems.hpp"
 #include "clumpflow/ibm/projection.hpp"
 #include "../unit/ibm/marker_test_support.hpp"
@@ -29,6 +30,22 @@ TEST(IbmRanks, PoissonSolutionIndependentOfRankCount) {
 }
 
 // The projection across a rank boundary: ghost faces and cells must be exchanged for D and G.
+// The pressure multigrid's coarse levels are split among the ranks by the owners of their first children: odd cell
+// counts (21 x 13 x 11) put the rank boundary at an odd fine index on some axis, so a rank's first cells have their
+// parent on the other rank. The numbering must still match the cell DM's and P reproduce linear fields.
+TEST(IbmRanks, CellMultigridNumbersAndInterpolatesAcrossRanks) {
+  const std::array<ibm::StretchedAxis, 3> axes = {ibm::make_stretched_axis({0.0, 1.0, 0.3, 0.7, 1.0 / 30, 1.1}, "test"), test::unit_axis(1.0 / 13),
+                                                  test::unit_axis(1.0 / 11)};
+  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, axes);
+  const ibm::CellMultigrid hierarchy(layout, ibm::PressureBoundaries{}, 50);
+  EXPECT_EQ(test::numbering_mismatches(layout, hierarchy), 0);
+  for (std::size_t l = 0; l + 1 < hierarchy.levels(); ++l) {
+    PetscInt compared = 0;
+    EXPECT_LT(test::linear_interpolation_error(PETSC_COMM_WORLD, hierarchy, l, compared), 1e-12) << "level " << l;
+    EXPECT_GT(compared, 0);
+  }
+}
+
 TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
   const auto axis = test::unit_axis(1.0 / 16, 0.25, 0.75, 1.1);
   const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, {axis, axis, axis});

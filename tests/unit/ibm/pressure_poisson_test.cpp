@@ -69,6 +69,6 @@ TEST(PressurePoisson, MultigridIterationsStayFlat) {
   const auto coarse = unit_axis(1.0 / 16), fine = unit_axis(1.0 / 64);
   const auto few = solve_manufactured(PETSC_COMM_SELF, {coarse, coarse, coarse}, ibm::PressureBoundaries{}, test::cosine_solution);
   const auto many = solve_manufactured(PETSC_COMM_SELF, {fine, fine, fine}, ibm::PressureBoundaries{}, test::cosine_solution);
-  std::printf("GAMG+CG iterations to rtol 1e-8: 16^3 %d, 64^3 %d\n", int(few.iterations), int(many.iterations));
+  std::printf("default multigrid (geometric) + CG iterations to rtol 1e-8: 16^3 %d, 64^3 %d\n", int(few.iterations), int(many.iterations));
   EXPECT_LE(many.iterations, 1.5 * few.iterations + 2);
 }

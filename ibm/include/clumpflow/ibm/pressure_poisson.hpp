@@ -10,21 +10,21 @@
 #include <petscksp.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
+#include "clumpflow/ibm/cell_multigrid.hpp"
+#include "clumpflow/ibm/pressure_boundaries.hpp"
 #include "clumpflow/ibm/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
-enum class PressureBoundary { neumann, dirichlet_zero };
+/// The preconditioner: PCMG on the cell grid hierarchy (cell_multigrid.hpp) or GAMG (aggregation threshold 0.02).
+enum class PressureMultigrid { geometric, algebraic };
 
-struct PressureBoundaries {
-  /// Per axis, the low and high face: [axis][0 = low, 1 = high].
-  std::array<std::array<PressureBoundary, 2>, 3> face{{{PressureBoundary::neumann, PressureBoundary::neumann},
-                                                       {PressureBoundary::neumann, PressureBoundary::neumann},
-                                                       {PressureBoundary::neumann, PressureBoundary::neumann}}};
-  [[nodiscard]] bool all_neumann() const;
-};
+/// The choice of the option -ibm_pressure_multigrid geometric|algebraic (geometric when it is not given); another
+/// value throws InputError naming the option, the value and the two it takes.
+[[nodiscard]] PressureMultigrid multigrid_choice();
 
 struct PoissonSolveStats {
   PetscInt iterations = 0;
@@ -60,6 +60,7 @@ class PressurePoisson {
   Mat matrix_ = nullptr;
   KSP ksp_ = nullptr;
   Vec scaled_rhs_ = nullptr;
+  std::unique_ptr<CellMultigrid> hierarchy_;  ///< the levels of the geometric multigrid, when it is chosen
 };
 
 }  // namespace clumpflow::ibm
