@@ -52,6 +52,8 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
   if (force_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm force", &force_stage_));
   CLUMPFLOW_PETSC(PetscLogStageGetId("ibm project", &project_stage_));
   if (project_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm project", &project_stage_));
+  CLUMPFLOW_PETSC(PetscLogEventGetId("IbmConvection", &convection_event_));  // -log_view's line for the convective term
+  if (convection_event_ < 0) CLUMPFLOW_PETSC(PetscLogEventRegister("IbmConvection", DM_CLASSID, &convection_event_));
 }
 
 FractionalStep::~FractionalStep() {
@@ -63,7 +65,9 @@ FractionalStep::~FractionalStep() {
 // (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2
 void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(predict_stage_));
+  CLUMPFLOW_PETSC(PetscLogEventBegin(convection_event_, nullptr, nullptr, nullptr, nullptr));
   convective_term(layout_, velocity_, convection_, boundaries_);
+  CLUMPFLOW_PETSC(PetscLogEventEnd(convection_event_, nullptr, nullptr, nullptr, nullptr));
   if (first_step_) CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
   CLUMPFLOW_PETSC(MatMult(helmholtz_, velocity_, rhs_));
   CLUMPFLOW_PETSC(VecAXPBY(rhs_, 2.0, -1.0, velocity_));                   // 2 u - A u

@@ -1,5 +1,6 @@
 #include "clumpflow/ibm/momentum_operators.hpp"
 
+#include <array>
 #include <vector>
 
 #include "clumpflow/ibm/face_loops.hpp"
@@ -20,6 +21,25 @@ DMStagStencil face_stencil(int d, const Index3& index) {
 double upper_weight(const StaggeredLayout& layout, int a, PetscInt upper, double x) {
   return (x - layout.centre(a, upper - 1)) / layout.centre_spacing(a, upper);
 }
+
+/// The geometry of one axis that the convective term reads at every face, tabulated once per call (the layout's
+/// accessors wrap periodic indices and look positions up on each call).
+struct AxisGeometry {
+  std::vector<double> centre_spacing;  ///< [m]: centre m-1 to centre m, m = 0..n (the ends only on a periodic axis)
+  std::vector<double> face_weight;     ///< [m]: the weight of centre m for face m's position between centres m-1 and m
+  std::vector<double> cell_width;      ///< [m], m = 0..n-1
+
+  AxisGeometry(const StaggeredLayout& layout, int a) {
+    const PetscInt n = layout.cells(a);
+    centre_spacing.assign(static_cast<std::size_t>(n + 1), 0.0);
+    face_weight.assign(static_cast<std::size_t>(n + 1), 0.0);
+    for (PetscInt m = layout.periodic(a) ? 0 : 1; m <= (layout.periodic(a) ? n : n - 1); ++m) {
+      centre_spacing[static_cast<std::size_t>(m)] = layout.centre_spacing(a, m);
+      face_weight[static_cast<std::size_t>(m)] = upper_weight(layout, a, m, layout.face_position(a, m));
+    }
+    for (PetscInt m = 0; m < n; ++m) cell_width.push_back(layout.cell_width(a, m));
+  }
+};
 
 }  // namespace
 
@@ -73,23 +93,26 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBo
 }
 
 void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries) {
+  const std::array<AxisGeometry, 3> geometry = {AxisGeometry(layout, 0), AxisGeometry(layout, 1), AxisGeometry(layout, 2)};
   const StagArrayRead u_array(layout.face_dm(), velocity);
   const StagArrayWrite n_array(layout.face_dm(), result);
   const auto u = u_array.get();
   const auto n = n_array.get();
   auto value = [&](int d, const Index3& f) { return u[f[2]][f[1]][f[0]][layout.face_slot(d)]; };
   for (int d = 0; d < 3; ++d) {
+    const AxisGeometry& along = geometry[static_cast<std::size_t>(d)];
     for_each_owned_face(layout, d, [&](const Index3& f) {
       double total = 0.0;
       if (!is_boundary_face(layout, d, f)) {
-        const PetscInt fd = f[static_cast<std::size_t>(d)];
+        const auto fd = static_cast<std::size_t>(f[static_cast<std::size_t>(d)]);
         // d(u_d u_d)/dx_d between the centres of cells fd-1 and fd (midpoints of neighbouring faces)
         const double centre_high = 0.5 * (value(d, f) + value(d, shifted(f, d, 1)));
         const double centre_low = 0.5 * (value(d, shifted(f, d, -1)) + value(d, f));
-        total += (centre_high * centre_high - centre_low * centre_low) / layout.centre_spacing(d, fd);
-        const double w = upper_weight(layout, d, fd, layout.face_position(d, fd));  // the face between centres fd-1, fd
+        total += (centre_high * centre_high - centre_low * centre_low) / along.centre_spacing[fd];
+        const double w = along.face_weight[fd];  // the face between centres fd-1, fd
         for (int a = 0; a < 3; ++a) {
           if (a == d) continue;
+          const AxisGeometry& across = geometry[static_cast<std::size_t>(a)];
           const PetscInt m = f[static_cast<std::size_t>(a)];
           // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
           auto flux = [&](PetscInt side) {
@@ -100,12 +123,12 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
               // on the boundary: zero-gradient tangential velocity (walls, outflow) or zero (inflow)
               carried = boundaries.tangential_mirrored(a, side == 0 ? 0 : 1) ? value(d, f) : 0.0;
             } else {
-              const double wa = upper_weight(layout, a, side, layout.face_position(a, side));
+              const double wa = across.face_weight[static_cast<std::size_t>(side)];
               carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
             }
             return transport * carried;
           };
-          total += (flux(m + 1) - flux(m)) / layout.cell_width(a, m);
+          total += (flux(m + 1) - flux(m)) / across.cell_width[static_cast<std::size_t>(m)];
         }
       }
       n[f[2]][f[1]][f[0]][layout.face_slot(d)] = total;

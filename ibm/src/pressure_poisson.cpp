@@ -20,6 +20,7 @@ PressureMultigrid multigrid_choice() {
 
 PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance)
     : layout_(layout), boundaries_(boundaries) {
+  const PressureMultigrid multigrid = multigrid_choice();  // a bad choice is refused before anything is allocated
   CLUMPFLOW_PETSC(DMCreateMatrix(layout_.cell_dm(), &matrix_));
   assemble();
   MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm()));
@@ -29,7 +30,7 @@ PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBo
   CLUMPFLOW_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc = nullptr;
   CLUMPFLOW_PETSC(KSPGetPC(ksp_, &pc));
-  if (multigrid_choice() == PressureMultigrid::geometric) {
+  if (multigrid == PressureMultigrid::geometric) {
     hierarchy_ = std::make_unique<CellMultigrid>(layout_, boundaries_);
     hierarchy_->configure(pc, boundaries_.all_neumann());
   } else {

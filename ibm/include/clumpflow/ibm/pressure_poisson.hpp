@@ -4,8 +4,10 @@
 ///   sum over the six faces of A_f (p_nb - p_c) / delta_f = V_c f_c
 /// (A_f face area, delta_f centre-to-centre distance, or half a cell at a Dirichlet face), which
 /// is the product D G of the MAC divergence and gradient and is symmetric after the sign change.
-/// Solved by a PETSc KSP with prefix "ibm_pressure_": CG preconditioned by GAMG by default, relative
-/// tolerance 1e-8 (the time stepper uses 1e-6, docs/ibm.md sec. solver choices) on the unpreconditioned residual; every choice overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, ...).
+/// Solved by a PETSc KSP with prefix "ibm_pressure_": CG preconditioned by geometric multigrid on the cell hierarchy
+/// (cell_multigrid.hpp; GAMG with -ibm_pressure_multigrid algebraic), relative tolerance 1e-8 (the time stepper uses
+/// 1e-6, docs/ibm.md sec. solver choices) on the unpreconditioned residual; every choice overridable
+/// (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, -ibm_pressure_mg_levels_pc_type jacobi, ...).
 /// All-Neumann problems carry the constant null space (the mean of f is removed).
 #include <petscksp.h>
 
