@@ -59,48 +59,6 @@ void number_rows(CellLevel& level) {
   for (std::size_t rank = 1; rank < owned.size(); ++rank) level.row_offset[rank] = level.row_offset[rank - 1] + owned[rank - 1];
 }
 
-/// The layout's cell grid and its decomposition, read from every rank's owned box.
-CellLevel fine_level(const StaggeredLayout& layout) {
-  const MPI_Comm comm = comm_of(layout.cell_dm());
-  int size = 1, rank = 0;
-  MPI_Comm_size(comm, &size);
-  MPI_Comm_rank(comm, &rank);
-  const OwnedRange& owned = layout.owned();
-  std::array<PetscInt, 3> mine = owned.begin;
-  std::vector<PetscInt> begins(static_cast<std::size_t>(3 * size));
-  MPI_Allgather(mine.data(), 3, MPIU_INT, begins.data(), 3, MPIU_INT, comm);
-  CellLevel level;
-  std::array<std::vector<PetscInt>, 3> distinct;
-  for (std::size_t a = 0; a < 3; ++a) {
-    level.faces[a] = layout.axis(static_cast<int>(a)).faces;
-    for (int r = 0; r < size; ++r) distinct[a].push_back(begins[static_cast<std::size_t>(3 * r) + a]);
-    std::sort(distinct[a].begin(), distinct[a].end());
-    distinct[a].erase(std::unique(distinct[a].begin(), distinct[a].end()), distinct[a].end());
-    level.range_starts[a] = distinct[a];
-    level.range_starts[a].push_back(layout.cells(static_cast<int>(a)));
-  }
-  level.rank_at.assign(distinct[0].size() * distinct[1].size() * distinct[2].size(), -1);
-  if (level.rank_at.size() != static_cast<std::size_t>(size)) throw std::logic_error("cell multigrid: the cell DM's decomposition is not a rank grid");
-  for (int r = 0; r < size; ++r) {
-    std::array<std::size_t, 3> p{};
-    for (std::size_t a = 0; a < 3; ++a)
-      p[a] = static_cast<std::size_t>(std::lower_bound(distinct[a].begin(), distinct[a].end(), begins[static_cast<std::size_t>(3 * r) + a]) -
-                                      distinct[a].begin());
-    level.rank_at[p[0] + distinct[0].size() * (p[1] + distinct[1].size() * p[2])] = r;
-    if (r == rank)
-      for (std::size_t a = 0; a < 3; ++a) level.my_position[a] = static_cast<int>(p[a]);
-  }
-  number_rows(level);
-  Vec probe = nullptr;
-  PetscInt first = 0, last = 0;
-  CLUMPFLOW_PETSC(DMGetGlobalVector(layout.cell_dm(), &probe));
-  CLUMPFLOW_PETSC(VecGetOwnershipRange(probe, &first, &last));
-  CLUMPFLOW_PETSC(DMRestoreGlobalVector(layout.cell_dm(), &probe));
-  if (first != level.row_offset[static_cast<std::size_t>(rank)] || last - first != level.owned_cells())
-    throw std::logic_error("cell multigrid: the cell DM does not number its cells rank by rank");
-  return level;
-}
-
 bool coarsens(const CellLevel& level, int d) { return level.cells(d) >= 4; }
 
 CellLevel coarser_level(const CellLevel& fine) {
@@ -157,8 +115,50 @@ Mat interpolation_matrix(MPI_Comm comm, const CellLevel& fine, const CellLevel& 
   return p;
 }
 
-/// The finite-volume Poisson matrix of pressure_poisson.hpp, sum_f A_f (p_c - p_nb) / delta_f, rediscretised on a level.
-Mat level_operator(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries) {
+}  // namespace
+
+CellLevel fine_cell_level(const StaggeredLayout& layout) {
+  const MPI_Comm comm = comm_of(layout.cell_dm());
+  int size = 1, rank = 0;
+  MPI_Comm_size(comm, &size);
+  MPI_Comm_rank(comm, &rank);
+  const OwnedRange& owned = layout.owned();
+  std::array<PetscInt, 3> mine = owned.begin;
+  std::vector<PetscInt> begins(static_cast<std::size_t>(3 * size));
+  MPI_Allgather(mine.data(), 3, MPIU_INT, begins.data(), 3, MPIU_INT, comm);
+  CellLevel level;
+  std::array<std::vector<PetscInt>, 3> distinct;
+  for (std::size_t a = 0; a < 3; ++a) {
+    level.faces[a] = layout.axis(static_cast<int>(a)).faces;
+    for (int r = 0; r < size; ++r) distinct[a].push_back(begins[static_cast<std::size_t>(3 * r) + a]);
+    std::sort(distinct[a].begin(), distinct[a].end());
+    distinct[a].erase(std::unique(distinct[a].begin(), distinct[a].end()), distinct[a].end());
+    level.range_starts[a] = distinct[a];
+    level.range_starts[a].push_back(layout.cells(static_cast<int>(a)));
+  }
+  level.rank_at.assign(distinct[0].size() * distinct[1].size() * distinct[2].size(), -1);
+  if (level.rank_at.size() != static_cast<std::size_t>(size)) throw std::logic_error("cell multigrid: the cell DM's decomposition is not a rank grid");
+  for (int r = 0; r < size; ++r) {
+    std::array<std::size_t, 3> p{};
+    for (std::size_t a = 0; a < 3; ++a)
+      p[a] = static_cast<std::size_t>(std::lower_bound(distinct[a].begin(), distinct[a].end(), begins[static_cast<std::size_t>(3 * r) + a]) -
+                                      distinct[a].begin());
+    level.rank_at[p[0] + distinct[0].size() * (p[1] + distinct[1].size() * p[2])] = r;
+    if (r == rank)
+      for (std::size_t a = 0; a < 3; ++a) level.my_position[a] = static_cast<int>(p[a]);
+  }
+  number_rows(level);
+  Vec probe = nullptr;
+  PetscInt first = 0, last = 0;
+  CLUMPFLOW_PETSC(DMGetGlobalVector(layout.cell_dm(), &probe));
+  CLUMPFLOW_PETSC(VecGetOwnershipRange(probe, &first, &last));
+  CLUMPFLOW_PETSC(DMRestoreGlobalVector(layout.cell_dm(), &probe));
+  if (first != level.row_offset[static_cast<std::size_t>(rank)] || last - first != level.owned_cells())
+    throw std::logic_error("cell multigrid: the cell DM does not number its cells rank by rank");
+  return level;
+}
+
+Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries) {
   Mat a = nullptr;
   CLUMPFLOW_PETSC(MatCreateAIJ(comm, level.owned_cells(), level.owned_cells(), level.total_cells(), level.total_cells(), 7, nullptr, 6, nullptr, &a));
   const auto width = [&](std::size_t d, PetscInt c) { return level.faces[d][static_cast<std::size_t>(c) + 1] - level.faces[d][static_cast<std::size_t>(c)]; };
@@ -200,15 +200,13 @@ Mat level_operator(MPI_Comm comm, const CellLevel& level, const std::array<bool,
   return a;
 }
 
-}  // namespace
-
 CellMultigrid::CellMultigrid(const StaggeredLayout& layout, const PressureBoundaries& boundaries, PetscInt coarsest_cells) {
-  levels_.push_back(fine_level(layout));
+  levels_.push_back(fine_cell_level(layout));
   const std::array<bool, 3> periodic = {layout.periodic(0), layout.periodic(1), layout.periodic(2)};
   while (levels_.back().total_cells() > coarsest_cells && (coarsens(levels_.back(), 0) || coarsens(levels_.back(), 1) || coarsens(levels_.back(), 2))) {
     CellLevel coarse = coarser_level(levels_.back());
     interpolations_.push_back(interpolation_matrix(comm_of(layout.cell_dm()), levels_.back(), coarse, periodic));
-    operators_.push_back(level_operator(comm_of(layout.cell_dm()), coarse, periodic, boundaries));
+    operators_.push_back(assemble_cell_poisson(comm_of(layout.cell_dm()), coarse, periodic, boundaries));
     levels_.push_back(std::move(coarse));
   }
 }

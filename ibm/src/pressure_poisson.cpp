@@ -21,7 +21,6 @@ PressureMultigrid multigrid_choice() {
 PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance)
     : layout_(layout), boundaries_(boundaries) {
   const PressureMultigrid multigrid = multigrid_choice();  // a bad choice is refused before anything is allocated
-  CLUMPFLOW_PETSC(DMCreateMatrix(layout_.cell_dm(), &matrix_));
   assemble();
   MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm()));
   CLUMPFLOW_PETSC(KSPCreate(comm, &ksp_));
@@ -56,45 +55,9 @@ PressurePoisson::~PressurePoisson() {
 }
 
 void PressurePoisson::assemble() {
-  const OwnedRange& owned = layout_.owned();
-  for (PetscInt k = owned.begin[2]; k < owned.begin[2] + owned.count[2]; ++k)
-    for (PetscInt j = owned.begin[1]; j < owned.begin[1] + owned.count[1]; ++j)
-      for (PetscInt i = owned.begin[0]; i < owned.begin[0] + owned.count[0]; ++i) {
-        const std::array<PetscInt, 3> cell = {i, j, k};
-        DMStagStencil row{};
-        row.loc = DMSTAG_ELEMENT, row.i = i, row.j = j, row.k = k, row.c = 0;
-        DMStagStencil columns[7];
-        PetscScalar values[7];
-        PetscInt count = 1;
-        double diagonal = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const PetscInt c = cell[static_cast<std::size_t>(d)];
-          const double area = layout_.face_area(d, cell);
-          for (int side = 0; side < 2; ++side) {
-            // a periodic axis has no boundary: the neighbour across an end is the periodic image (DMStag wraps the index)
-            const bool at_boundary = !layout_.periodic(d) && (side == 0 ? c == 0 : c + 1 == layout_.cells(d));
-            if (at_boundary) {
-              // Neumann: no flux; Dirichlet p = 0 on the face, half a cell away
-              if (boundaries_.face[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)] == PressureBoundary::dirichlet_zero) {
-                diagonal += area / (0.5 * layout_.cell_width(d, c));
-              }
-              continue;
-            }
-            const double coefficient = area / layout_.centre_spacing(d, side == 0 ? c : c + 1);  // A_f / delta_f
-            DMStagStencil column = row;
-            (d == 0 ? column.i : d == 1 ? column.j : column.k) += side == 0 ? -1 : 1;
-            columns[count] = column;
-            values[count] = -coefficient;
-            ++count;
-            diagonal += coefficient;
-          }
-        }
-        columns[0] = row;
-        values[0] = diagonal;
-        CLUMPFLOW_PETSC(DMStagMatSetValuesStencil(layout_.cell_dm(), matrix_, 1, &row, count, columns, values, INSERT_VALUES));
-      }
-  CLUMPFLOW_PETSC(MatAssemblyBegin(matrix_, MAT_FINAL_ASSEMBLY));
-  CLUMPFLOW_PETSC(MatAssemblyEnd(matrix_, MAT_FINAL_ASSEMBLY));
+  // the same assembly as the multigrid's coarse levels, on the fine cells in the cell DM's numbering
+  const std::array<bool, 3> periodic = {layout_.periodic(0), layout_.periodic(1), layout_.periodic(2)};
+  matrix_ = assemble_cell_poisson(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm())), fine_cell_level(layout_), periodic, boundaries_);
   if (boundaries_.all_neumann()) {
     MatNullSpace constants = nullptr;
     CLUMPFLOW_PETSC(MatNullSpaceCreate(PetscObjectComm(reinterpret_cast<PetscObject>(matrix_)), PETSC_TRUE, 0, nullptr, &constants));

@@ -34,6 +34,15 @@ struct CellLevel {
   [[nodiscard]] PetscInt global_row(const std::array<PetscInt, 3>& cell) const;
 };
 
+/// The layout's cell grid and its decomposition, read from every rank's owned box (throws std::logic_error if the
+/// cell DM did not number its cells rank by rank, x fastest).
+[[nodiscard]] CellLevel fine_cell_level(const StaggeredLayout& layout);
+
+/// The finite-volume Poisson matrix sum_f A_f (p_c - p_nb) / delta_f of a level (pressure_poisson.hpp: the fine
+/// matrix itself, and each coarse level's rediscretised operator), A_f / (half a cell) at a Dirichlet face.
+[[nodiscard]] Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic,
+                                        const PressureBoundaries& boundaries);
+
 class CellMultigrid {
  public:
   CellMultigrid(const StaggeredLayout& layout, const PressureBoundaries& boundaries, PetscInt coarsest_cells = 200);
