@@ -207,7 +207,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
         throw RunDiverged(fmt::format("viscous solve failed at step {} (KSP reason {})", steps, int(stats.velocity_reason)));
       }
       if (const double cfl = cfl_bound(layout, largest_speed, dt); cfl > kCflLimit) {
-        throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}): lower time.cfl", cfl, kCflLimit, steps, solver.time()));
+        throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}), fastest face velocity {}: lower time.cfl", cfl,
+                                      kCflLimit, steps, solver.time(), locate_fastest_velocity(layout, solver.velocity())));
       }
       if (steps % scene.force_interval == 0) {
         history.write({steps, solver.time(), cf, ct, last_control_volume, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});

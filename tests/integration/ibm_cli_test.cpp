@@ -297,6 +297,76 @@ TEST(IbmCli, AStokesFlowRunTakesTheViscousNumberCapAsItsTimeStep) {
                        {"(time.viscous_number_max): got '0'"});
 }
 
+/// kSmallScene with its body and flow lines replaced.
+std::string small_scene_with(const std::string& body, const std::string& flow) {
+  std::string text = kSmallScene;
+  text.replace(text.find("sphere: {diameter: 1}"), 21, body);
+  text.replace(text.find("flow: {reynolds: 20}"), 20, flow);
+  return text;
+}
+
+TEST(IbmCli, ACylinderBroadsideHasOneDragWhicheverWayTheFlowIsGiven) {
+  // a cylinder (axis along the body x, aspect 2) broadside to the stream. flow.angle 90 and flow.direction [0, 1, 0]
+  // are one flow (the same rotation up to cos 90 deg = 6e-17): the drag must agree to the solver tolerances (1e-5,
+  // as for the periodic sides). Direction [0, 0, 1] is the same flow on the axisymmetric body, but it meets the
+  // markers on the curved side at another phase of their lattice: the drag may differ by the lattice's share,
+  // which is below 1 % of c_D at h = d_V/6 (as is the lattice's spurious lift, AoaSweepCli's dumbbell).
+  // Broadside and axial flow meet a mirror-symmetric body: no lift beyond that 1 %; the broadside drag exceeds the
+  // axial one (larger frontal area, Re = 20).
+  const auto dir = make_temp_directory("ibm_cylinder");
+  const std::string cylinder = "shape: {type: cylinder, diameter: 0.8, length: 1.6}";
+  const auto angle = run_scene(dir, "angle90", small_scene_with(cylinder, "flow: {reynolds: 20, angle: 90}"));
+  const auto along_y = run_scene(dir, "direction_y", small_scene_with(cylinder, "flow: {reynolds: 20, direction: [0, 1, 0]}"));
+  const auto along_z = run_scene(dir, "direction_z", small_scene_with(cylinder, "flow: {reynolds: 20, direction: [0, 0, 1]}"));
+  const auto axial = run_scene(dir, "axial", small_scene_with(cylinder, "flow: {reynolds: 20, angle: 0}"));
+  ASSERT_FALSE(angle.is_null() || along_y.is_null() || along_z.is_null() || axial.is_null());
+  const auto c_d = [](const nlohmann::json& s) { return s["results"]["last_step"]["c_d"].get<double>(); };
+  std::printf("c_D broadside: angle 90 %.8f, direction y %.8f, direction z %.8f; axial %.8f\n", c_d(angle), c_d(along_y), c_d(along_z),
+              c_d(axial));
+  EXPECT_NEAR(c_d(along_y) / c_d(angle), 1.0, 1e-5);
+  EXPECT_NEAR(c_d(along_z) / c_d(angle), 1.0, 0.01);
+  EXPECT_GT(c_d(angle), c_d(axial));
+  for (const auto* s : {&angle, &along_y, &along_z, &axial}) {
+    const auto last = (*s)["results"]["last_step"];
+    EXPECT_LT(std::abs(last["c_l_y"].get<double>()), 0.01 * c_d(*s)) << (*s)["scene"]["file"];
+    EXPECT_LT(std::abs(last["c_l_z"].get<double>()), 0.01 * c_d(*s)) << (*s)["scene"]["file"];
+  }
+}
+
+TEST(IbmCli, AnUnsteadyRunReportsTheMeanOfTheWindowItChose) {
+  // unsteady mode samples every step; the reported c_D must be the mean of forces.csv's rows over the window it
+  // names, with a finite batch-means uncertainty (10 batches: at least 20 samples kept of the 60 steps, the
+  // MSER cut keeping at least half), and a Strouhal record (here: too few lift cycles for a value)
+  const auto dir = make_temp_directory("ibm_unsteady");
+  std::string text = kSmallScene;
+  text.replace(text.find("end: {"), std::string::npos, "end: {mode: unsteady, max_time: 4.0, minimum_window: 0.5, tolerance: 1.0e-6}\n");
+  const auto summary = run_scene(dir, "run", text);
+  ASSERT_FALSE(summary.is_null());
+  EXPECT_EQ(summary["status"], "max_time_reached");  // a start-up transient is no 1e-6 mean
+  const auto estimate = summary["results"]["c_d"];
+  const double start = estimate["window"][0].get<double>(), end = estimate["window"][1].get<double>();
+  EXPECT_GT(start, 0.0);
+  EXPECT_NEAR(end, 4.0, 1e-9);
+  std::ifstream history(dir + "/run/forces.csv");
+  std::string line;
+  std::getline(history, line);
+  double sum = 0.0;
+  std::size_t rows = 0;
+  while (std::getline(history, line)) {
+    std::stringstream fields(line);
+    std::string step, time, c_d;
+    std::getline(fields, step, ',');
+    std::getline(fields, time, ',');
+    std::getline(fields, c_d, ',');
+    if (std::stod(time) >= start - 1e-9 && std::stod(time) <= end + 1e-9) sum += std::stod(c_d), ++rows;
+  }
+  EXPECT_EQ(rows, estimate["samples"].get<std::size_t>());
+  EXPECT_NEAR(estimate["value"].get<double>(), sum / static_cast<double>(rows), 1e-7 * std::abs(sum / static_cast<double>(rows)));  // the CSV's 9 digits
+  ASSERT_TRUE(estimate["uncertainty"].is_number());
+  EXPECT_GT(estimate["uncertainty"].get<double>(), 0.0);
+  EXPECT_TRUE(summary["results"]["strouhal"].contains("value"));
+}
+
 TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   // CFL 1 on the free stream exceeds 1 where the flow speeds up around the sphere: the guard must stop the run
   const auto dir = make_temp_directory("ibm_unstable");
@@ -307,6 +377,9 @@ TEST(IbmCli, AnUnstableRunStopsAtOnceAndKeepsTheStepsBefore) {
   EXPECT_EQ(summary["status"], "diverged");
   const auto message = summary["message"].get<std::string>();
   EXPECT_NE(message.find("CFL number"), std::string::npos) << message;
+  // where: the fastest face, named with its component and coordinates
+  EXPECT_NE(message.find("fastest face velocity"), std::string::npos) << message;
+  EXPECT_NE(message.find(" at ("), std::string::npos) << message;
   const auto steps = summary["run"]["steps"].get<int>();
   std::ifstream history(dir + "/out/forces.csv");
   int rows = 0;

@@ -3,8 +3,8 @@
 coarse grid, 18 steps, once with the body across the two ranks' halves, once inside one rank's half (the
 other rank then holds no markers but must still take part in every collective), and once with periodic lateral
 sides (whose wrapped stencils cross the ranks when the split is lateral), with tight solver tolerances
-(pressure 1e-10, viscous 1e-12). The decomposition changes only the order of floating-point sums and GAMG's
-aggregates, so the coefficients may differ by the solver tolerance propagated over the steps: 1e-9 relative is
+(pressure 1e-10, viscous 1e-12). The decomposition changes only the order of floating-point sums and the
+SOR sweeps of the multigrid's smoothers (they run per rank), so the coefficients may differ by the solver tolerance propagated over the steps: 1e-9 relative is
 asserted (measured: 1e-13). Usage: ibm_ranks_agree.py CLUMPFLOW MPIEXEC WORKDIR"""
 import json
 import os

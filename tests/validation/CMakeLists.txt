@@ -4,18 +4,20 @@ clumpflow_add_gtest(drag_validation_tests validation
   LIBS clumpflow::drag)
 
 # Resolved-solver studies run with --check: each exits 1 when its headline number misses the reference.
-# Sphere c_D at Re 20 and 100 over D/h = 8, 12, 16 and two domains, Richardson-extrapolated (about an hour on 2 cores).
+# Sphere c_D at Re 20 and 100 over D/h = 8, 12, 16, 24 and two domains, Richardson-extrapolated (about 1.7 hours of
+# one core, studies/sphere_error_vs_time/README.md).
 add_test(NAME ibm_sphere_error_vs_time
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/sphere_error_vs_time/run.py --check
           --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/sphere)
 set_tests_properties(ibm_sphere_error_vs_time PROPERTIES LABELS validation TIMEOUT 10800)
-# Sphere drag curve Re 1 ... 300 over D/h = 8, 12, 16, Richardson-extrapolated (several hours on 2 cores; shares its
-# Re 20 and 100 cases with the study above).
+# Sphere drag curve Re 1 ... 300 over D/h = 8, 12, 16 (and 24 at Re 20, 100, 300), Richardson-extrapolated (several
+# hours on 2 cores, Re 300 at D/h 24 alone about 3; shares its Re 20 and 100 cases with the study above).
 add_test(NAME ibm_sphere_drag_curve
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/sphere_drag_curve/run.py --check
           --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/sphere)
 set_tests_properties(ibm_sphere_drag_curve PROPERTIES LABELS validation TIMEOUT 36000)
-# Sphere (Oseen) and prolate spheroid (exact Stokes resistance) at Re = 0.1, two domain sizes (about 15 minutes).
+# Sphere (Oseen) and prolate spheroid (exact Stokes resistance) at Re = 0.1, three box widths and a sphere grid factor
+# (about 47 minutes, studies/stokes_spheroid/README.md).
 add_test(NAME ibm_stokes_spheroid
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/stokes_spheroid/run.py --check
           --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/stokes_spheroid)

@@ -74,3 +74,11 @@ TEST(CellMultigrid, IterationsStayFlatOnStretchedGrids) {
               int(many.iterations));
   EXPECT_LE(many.iterations, 1.5 * few.iterations + 2);
 }
+
+// The same for the alternative kept under -ibm_pressure_multigrid algebraic (GAMG): flat as well.
+TEST(CellMultigrid, AlgebraicIterationsStayFlatOnStretchedGridsToo) {
+  const auto few = stretched_dirichlet(10, "algebraic"), many = stretched_dirichlet(40, "algebraic");
+  std::printf("algebraic multigrid (GAMG) + CG iterations to rtol 1e-8 on the stretched grid: h = 1/10 %d, 1/40 %d\n", int(few.iterations),
+              int(many.iterations));
+  EXPECT_LE(many.iterations, 1.5 * few.iterations + 2);
+}
