@@ -62,10 +62,12 @@ def domain_block(upstream, downstream, lateral, stretch_ratio):
     return f"domain: {{upstream: {upstream}, downstream: {downstream}, lateral: {lateral}, stretch_ratio: {stretch_ratio}}}\n"
 
 
-def check_status(failures, finished, expected):
-    """--check outcome: prints each failure (and missing cases) and returns the exit status (1 if any)."""
+def check_status(failures, finished, expected, unconverged=()):
+    """--check outcome: prints each failure (missing cases, and cases that ran to max_time without meeting their
+    end criterion) and returns the exit status (1 if any)."""
     if finished < expected:
         failures = failures + [f"only {finished} of {expected} cases finished"]
+    failures = failures + [f"{name}: reached max_time before its end criterion was met" for name in unconverged]
     for failure in failures:
         print("CHECK FAILED:", failure)
     return 1 if failures else 0

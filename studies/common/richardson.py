@@ -24,3 +24,10 @@ def extrapolate_with_order(points, order):
     """c_inf from the two finest (h, c) points assuming c(h) = c_inf + C h^order (when only two grids are affordable)."""
     (h1, c1), (h2, c2) = sorted(points)[:2]
     return c1 + (c1 - c2) / ((h2 / h1) ** order - 1.0)
+
+
+def credible(order, credible_orders):
+    """An observed order inside [low, high] around the scheme's formal one; far outside it the grids are not in the
+    asymptotic range and the fit's limit means nothing (Roache 1998, Verification and Validation, ch. 5)."""
+    low, high = credible_orders
+    return low <= order <= high

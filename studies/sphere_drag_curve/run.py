@@ -3,12 +3,13 @@
 domain chosen for that Re (finished cases are skipped, so a killed study resumes; cases shared with
 studies/sphere_error_vs_time are not rerun), then tabulates c_D with its uncertainty, the error against the
 reference, the control-volume cross-check, mean lift, Strouhal number (unsteady cases), cells, steps and wall
-time; a generalised Richardson extrapolation per Re over its three finest resolutions (or, where those give no
-observed order, the two finest with the formal order 2 if both show the same wake state); and plots c_D against
+time; a generalised Richardson extrapolation per Re over its three finest resolutions in the finest grid's wake
+state (above the first wake bifurcation, grids whose mean lift differs are left out; where three grids give no
+observed order, or only two share the state, the two finest with the formal order 2); and plots c_D against
 Re with the references. Cases of PetIBM's domain are also run once in a domain twice as large (study.json
 domain_check), and the Richardson value is corrected by that ratio. --check exits 1 when a case at the check
 resolution misses max_error, an extrapolated (and domain-corrected) value misses max_richardson_error, or a case
-is missing."""
+is missing or ran to max_time without meeting its end criterion."""
 import csv
 import json
 import os
@@ -17,12 +18,23 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
 from ibm_cases import check_status, domain_block, run_case, sphere_study_arguments  # noqa: E402
-from richardson import extrapolate_with_order, richardson  # noqa: E402
+from richardson import credible, extrapolate_with_order, richardson  # noqa: E402
+from wake_state import rows_in_finest_wake_state  # noqa: E402
 
 
 def end_block(end):
     keys = ", ".join(f"{k}: {v}" for k, v in end.items())
     return f"end: {{{keys}}}\n"
+
+
+def perturbation_block(push):
+    """The scene's wake perturbation (docs/ibm_scene.md) from a case's study.json `perturbation`, or nothing."""
+    if push is None:
+        return ""
+    region = push["region"]
+    return ("perturbation:\n"
+            f"  start: {push['start']}\n  duration: {push['duration']}\n  acceleration: {push['acceleration']}\n"
+            f"  region: {{low: {region['low']}, high: {region['high']}}}\n")
 
 
 def scene_text(study, re, case, resolution):
@@ -32,7 +44,8 @@ def scene_text(study, re, case, resolution):
             + domain_block(d["upstream"], d["downstream"], d["lateral"], d.get("stretch_ratio", study["stretch_ratio"]))
             + f"resolution: {resolution}\n"
             f"time: {{cfl: {study['cfl']}}}\n"
-            + end_block(study["ends"][case["end"]]))
+            + end_block(study["ends"][case["end"]])
+            + perturbation_block(case.get("perturbation")))
 
 
 def row_of(re_text, case, resolution, s):
@@ -59,9 +72,33 @@ def domain_effect(study, rows, domain_rows, re):
     return large[0] / base[0] if base and large else None
 
 
-def two_grid_extrapolation(study, case, rows, domain_rows, re, points):
-    """Fallback when three grids give no observed order: the two finest grids with the scheme's formal order
-    (study.json two_grid: order 2, Roache 1998's practice), used only when both grids show the same wake state
+def wake_state_rows(study, rows, re):
+    """The rows of one Re to extrapolate (study.json wake_state and two_grid.max_lift_difference), saying which
+    coarser grid was left out for sitting in another wake state."""
+    kept, left_out = rows_in_finest_wake_state([r for r in rows if r["re"] == re],
+                                               re, study["wake_state"]["branching_above_reynolds"],
+                                               study["two_grid"]["max_lift_difference"])
+    if left_out is not None:
+        print(f"  Re {re:g}: D/h {left_out['resolution']} and coarser left out of the extrapolation: |C_L| "
+              f"{left_out['mean_lift']:.4f} against {kept[0]['mean_lift']:.4f} at D/h {kept[0]['resolution']} (another wake state)")
+    return kept
+
+
+def with_domain_factor(study, rows, domain_rows, case, result):
+    """Adds the grid- and domain-corrected value (study.json domain_check) to an extrapolation, when both runs exist."""
+    factor = domain_effect(study, rows, domain_rows, result["re"])
+    if factor is not None:
+        result.update({"domain_factor": factor, "corrected": result["extrapolated"] * factor,
+                       "corrected_error": result["extrapolated"] * factor / case["reference"] - 1.0})
+        print(f"  domain: c_D({study['domain_check']['domain']}) / c_D({case['domain']}) at D/h "
+              f"{study['domain_check']['resolution']} = {factor:.4f}; grid- and domain-corrected "
+              f"{result['corrected']:.4f} ({100 * result['corrected_error']:+.2f}%)")
+    return result
+
+
+def two_grid_extrapolation(study, case, rows, re, points):
+    """Fallback when three grids give no credible observed order: the two finest grids with the scheme's formal
+    order (study.json two_grid: order 2, Roache 1998's practice), used only when both grids show the same wake state
     (mean |C_L| within two_grid.max_lift_difference: a grid that moved the wake to another branch, as at Re 300,
     is not in an asymptotic range at all). Returns the result record, or None."""
     rule = study["two_grid"]
@@ -71,17 +108,35 @@ def two_grid_extrapolation(study, case, rows, domain_rows, re, points):
               f"{fine['mean_lift']:.4f} at D/h {fine['resolution']} (another wake state)")
         return None
     value = extrapolate_with_order(points[:2], rule["order"])
-    result = {"re": re, "order": rule["order"], "order_assumed": True, "extrapolated": value,
-              "resolutions": [coarse["resolution"], fine["resolution"]], "error": value / case["reference"] - 1.0}
-    factor = domain_effect(study, rows, domain_rows, re)
-    if factor is not None:
-        result.update({"domain_factor": factor, "corrected": value * factor,
-                       "corrected_error": value * factor / case["reference"] - 1.0})
     print(f"  two-grid value (D/h {coarse['resolution']}, {fine['resolution']}, order {rule['order']} assumed): "
-          f"{value:.4f} ({100 * result['error']:+.2f}%)"
-          + (f"; times the domain factor {factor:.4f}: {result['corrected']:.4f} ({100 * result['corrected_error']:+.2f}%)"
-             if factor is not None else ""))
-    return result
+          f"{value:.4f} ({100 * (value / case['reference'] - 1.0):+.2f}%)")
+    return {"re": re, "order": rule["order"], "order_assumed": True, "extrapolated": value,
+            "resolutions": [coarse["resolution"], fine["resolution"]], "error": value / case["reference"] - 1.0}
+
+
+def extrapolation(study, case, rows, domain_rows, re):
+    """The extrapolated c_D of one Re: generalised Richardson over the three finest grids of the finest grid's wake
+    state when their observed order is credible (study.json two_grid.credible_orders), else the two finest with the
+    formal order. Returns the record, None when no value can be given (a miss), or {} when fewer than two grids ran."""
+    chosen = wake_state_rows(study, rows, re)
+    points = sorted((1.0 / r["resolution"], r["c_d"]) for r in chosen)
+    resolutions = [round(1 / h) for h, _ in points[:3]]
+    if len(points) < 2:
+        return None if chosen and len(chosen) < sum(1 for r in rows if r["re"] == re) else {}
+    fit = richardson(points[:3]) if len(points) >= 3 else None
+    if fit and credible(fit["order"], study["two_grid"]["credible_orders"]):
+        result = {"re": re, "order": fit["order"], "order_assumed": False, "extrapolated": fit["extrapolated"],
+                  "resolutions": sorted(resolutions), "error": fit["extrapolated"] / case["reference"] - 1.0}
+        print(f"Richardson Re {re:g}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
+              f"observed order {fit['order']:.2f} over D/h {sorted(resolutions)}")
+    else:
+        print(f"Richardson Re {re:g}: " + (f"only D/h {sorted(resolutions)} in the finest grid's wake state" if len(points) < 3 else
+              f"no monotone convergence over D/h {sorted(resolutions)}" if not fit else
+              f"observed order {fit['order']:.2f} over D/h {sorted(resolutions)} outside {study['two_grid']['credible_orders']}"))
+        result = two_grid_extrapolation(study, case, rows, re, points)
+        if result is None:
+            return None
+    return with_domain_factor(study, rows, domain_rows, case, result)
 
 
 def main():
@@ -126,29 +181,11 @@ def main():
               f"{100 * r['error']:+7.2f}%")
     extrapolations, missing_extrapolations = [], []
     for re_text, case in study["cases"].items():
-        points = sorted([(1.0 / r["resolution"], r["c_d"]) for r in rows if r["re"] == float(re_text)])
-        if len(points) >= 3:
-            result = richardson(points[:3])
-            if result:
-                result.update({"re": float(re_text), "error": result["extrapolated"] / case["reference"] - 1.0})
-                domain_factor = domain_effect(study, rows, domain_rows, float(re_text))
-                if domain_factor is not None:
-                    result["domain_factor"] = domain_factor
-                    result["corrected"] = result["extrapolated"] * domain_factor
-                    result["corrected_error"] = result["corrected"] / case["reference"] - 1.0
-                    print(f"  domain: c_D({study['domain_check']['domain']}) / c_D({case['domain']}) at D/h "
-                          f"{study['domain_check']['resolution']} = {domain_factor:.4f}; grid- and domain-corrected "
-                          f"{result['corrected']:.4f} ({100 * result['corrected_error']:+.2f}%)")
-                extrapolations.append(result)
-                print(f"Richardson Re {re_text}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), "
-                      f"observed order {result['order']:.2f}")
-            else:
-                print(f"Richardson Re {re_text}: no monotone convergence over D/h {[round(1 / h) for h, _ in points[:3]]}")
-                result = two_grid_extrapolation(study, case, rows, domain_rows, float(re_text), points)
-                if result is None:
-                    missing_extrapolations.append(float(re_text))
-                else:
-                    extrapolations.append(result)
+        result = extrapolation(study, case, rows, domain_rows, float(re_text))
+        if result is None:
+            missing_extrapolations.append(float(re_text))
+        elif result:
+            extrapolations.append(result)
     with open(os.path.join(args.output, "drag_curve_richardson.json"), "w") as f:
         json.dump(extrapolations, f, indent=2)
     plot(study, rows, extrapolations, os.path.join(args.output, "drag_curve.png"))
@@ -162,8 +199,9 @@ def main():
             error = e.get("corrected_error", e["error"])
             if abs(error) > c["max_richardson_error"]:
                 failures.append(f"Re {e['re']:g} Richardson: error {100 * error:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
-        failures += [f"Re {re:g}: no Richardson value (no monotone convergence)" for re in missing_extrapolations]
-        return check_status(failures, len(rows) + len(domain_rows), expected)
+        failures += [f"Re {re:g}: no extrapolated value (no two grids in one wake state)" for re in missing_extrapolations]
+        unconverged = [f"Re {r['re']:g} {r['domain']} D/h {r['resolution']}" for r in rows + domain_rows if r["status"] != "converged"]
+        return check_status(failures, len(rows) + len(domain_rows), expected, unconverged)
     return 0
 
 

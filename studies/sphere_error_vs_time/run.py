@@ -2,7 +2,8 @@
 """Sphere drag error against run time (issue 3): runs `clumpflow ibm` for every (Re, resolution, domain) of
 study.json (finished cases are skipped, so a killed study resumes), then tabulates c_D, its error against the
 reference, cells, steps, wall time, seconds per step per million cells and Poisson iterations; a generalised
-Richardson extrapolation over the resolutions of each (Re, domain); and plots error against wall time.
+Richardson extrapolation over the three finest resolutions of each (Re, domain), or the two finest with the
+formal order when the observed order is not credible; and plots error against wall time.
 --check exits 1 when the headline numbers miss the issue's targets."""
 import csv
 import json
@@ -12,7 +13,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
 from ibm_cases import check_status, domain_block, run_case, sphere_study_arguments  # noqa: E402
-from richardson import richardson  # noqa: E402
+from richardson import credible, extrapolate_with_order, richardson  # noqa: E402
 
 
 def scene_text(study, re, resolution, domain):
@@ -26,6 +27,17 @@ def scene_text(study, re, resolution, domain):
         f"time: {{cfl: {study['cfl']}}}\n"
         f"end: {{mode: {e['mode']}, max_time: {e['max_time']}, tolerance: {e['tolerance']}, check_interval: {e['check_interval']}}}\n"
     )
+
+
+def extrapolated_value(study, points):
+    """Generalised Richardson over the three finest grids when its observed order is credible (study.json
+    credible_orders), else the two finest with the scheme's formal order (Roache 1998, ch. 5)."""
+    finest = sorted(points)[:3]
+    fit = richardson(finest)
+    if fit and credible(fit["order"], study["credible_orders"]):
+        return {"order": fit["order"], "order_assumed": False, "extrapolated": fit["extrapolated"]}
+    return {"order": study["formal_order"], "order_assumed": True, "observed_order": round(fit["order"], 2) if fit else None,
+            "extrapolated": extrapolate_with_order(finest, study["formal_order"])}
 
 
 def main():
@@ -70,11 +82,12 @@ def main():
         for domain in study["domains"]:
             points = [(1.0 / r["resolution"], r["c_d"]) for r in rows if r["re"] == float(re_text) and r["domain"] == domain]
             if len(points) >= 3:
-                result = richardson(points[-3:])
-                if result:
-                    result.update({"re": float(re_text), "domain": domain, "error": result["extrapolated"] / reference - 1.0})
-                    extrapolations.append(result)
-                    print(f"Richardson Re {re_text} {domain}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), observed order {result['order']:.2f}")
+                result = extrapolated_value(study, points)
+                result.update({"re": float(re_text), "domain": domain, "error": result["extrapolated"] / reference - 1.0})
+                extrapolations.append(result)
+                how = (f"order {study['formal_order']} assumed over the two finest (observed {result['observed_order']})"
+                       if result["order_assumed"] else f"observed order {result['order']:.2f}")
+                print(f"Richardson Re {re_text} {domain}: c_D -> {result['extrapolated']:.4f} ({100 * result['error']:+.2f}%), {how}")
     with open(os.path.join(args.output, "error_vs_time_richardson.json"), "w") as f:
         json.dump(extrapolations, f, indent=2)
     try:
@@ -109,7 +122,8 @@ def main():
         for e in extrapolations:
             if e["domain"] == c["domain"] and abs(e["error"]) > c["max_richardson_error"]:
                 failures.append(f"Re {e['re']:g} Richardson: error {100 * e['error']:+.2f}% > {100 * c['max_richardson_error']:.0f}%")
-        return check_status(failures, len(rows), len(study["reynolds"]) * len(study["domains"]) * len(study["resolutions"]))
+        unconverged = [f"Re {r['re']:g} {r['domain']} D/h {r['resolution']}" for r in rows if r["status"] != "converged"]
+        return check_status(failures, len(rows), len(study["reynolds"]) * len(study["domains"]) * len(study["resolutions"]), unconverged)
     return 0
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """The studies' extrapolations against data built from known laws: Richardson on c(h) = c_inf + C h^p recovers
 c_inf and p; the confinement fit on the reflection form c(L) = c_inf / (1 - k a/L + m (a/L)^3) recovers c_inf
-exactly from three widths and to first order from two."""
+exactly from three widths and to first order from two; the wake-state rule keeps only the grids whose mean lift
+matches the finest grid's above the first wake bifurcation, and every grid below it."""
 import os
 import sys
 import unittest
@@ -9,6 +10,7 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "studies", "common"))
 from confinement import box_free  # noqa: E402
 from richardson import extrapolate_with_order, richardson  # noqa: E402
+from wake_state import rows_in_finest_wake_state  # noqa: E402
 
 
 def reflection_law(width, c_inf=240.0, k=2.1, m=2.0):
@@ -29,6 +31,28 @@ class Richardson(unittest.TestCase):
     def test_two_grids_with_the_known_order(self):
         points = [(h, 1.5 + 0.4 * h ** 2) for h in (1 / 12, 1 / 16)]
         self.assertAlmostEqual(extrapolate_with_order(points, 2.0), 1.5, places=12)
+
+
+class WakeState(unittest.TestCase):
+    @staticmethod
+    def grids(lifts):
+        return [{"resolution": r, "mean_lift": lift} for r, lift in lifts.items()]
+
+    def test_a_coarser_grid_on_another_branch_ends_the_sequence(self):
+        # 8 would match 24 again, but 12 in between does not: the sequence stops at the first mismatch
+        kept, left_out = rows_in_finest_wake_state(self.grids({8: 0.050, 12: 0.014, 16: 0.050, 24: 0.055}), 300, 210, 0.01)
+        self.assertEqual([r["resolution"] for r in kept], [24, 16])
+        self.assertEqual(left_out["resolution"], 12)
+
+    def test_grids_within_the_lift_difference_are_all_kept(self):
+        kept, left_out = rows_in_finest_wake_state(self.grids({12: 0.046, 16: 0.050, 24: 0.055}), 300, 210, 0.01)
+        self.assertEqual([r["resolution"] for r in kept], [24, 16, 12])
+        self.assertIsNone(left_out)
+
+    def test_below_the_bifurcation_the_lift_is_not_looked_at(self):
+        kept, left_out = rows_in_finest_wake_state(self.grids({8: 0.030, 12: 0.0, 16: 0.001}), 200, 210, 0.01)
+        self.assertEqual([r["resolution"] for r in kept], [16, 12, 8])
+        self.assertIsNone(left_out)
 
 
 class Confinement(unittest.TestCase):
