@@ -21,7 +21,7 @@ class RunDiverged : public std::runtime_error {
 /// infinity norm, which is non-finite exactly when an entry is) is finite. Collective when it is not.
 [[nodiscard]] std::optional<std::string> locate_non_finite_velocity(const StaggeredLayout& layout, Vec velocity, double largest_speed);
 
-/// The face of largest |velocity| over all ranks, as "u = 3.21 at (x, y, z)" (where a CFL violation is). Collective.
+/// The face of largest |velocity| over all ranks, as "1.52, u at (x, y, z)" (value, component, where: a CFL violation). Collective.
 [[nodiscard]] std::string locate_fastest_velocity(const StaggeredLayout& layout, Vec velocity);
 
 /// max |u| dt / min h: an upper bound of the CFL number from the velocity's infinity norm.
