@@ -202,7 +202,7 @@ Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::arra
 
 CellMultigrid::CellMultigrid(const StaggeredLayout& layout, const PressureBoundaries& boundaries, PetscInt coarsest_cells) {
   levels_.push_back(fine_cell_level(layout));
-  const std::array<bool, 3> periodic = {layout.periodic(0), layout.periodic(1), layout.periodic(2)};
+  const std::array<bool, 3>& periodic = layout.periodic_axes();
   while (levels_.back().total_cells() > coarsest_cells && (coarsens(levels_.back(), 0) || coarsens(levels_.back(), 1) || coarsens(levels_.back(), 2))) {
     CellLevel coarse = coarser_level(levels_.back());
     interpolations_.push_back(interpolation_matrix(comm_of(layout.cell_dm()), levels_.back(), coarse, periodic));

@@ -56,8 +56,8 @@ PressurePoisson::~PressurePoisson() {
 
 void PressurePoisson::assemble() {
   // the same assembly as the multigrid's coarse levels, on the fine cells in the cell DM's numbering
-  const std::array<bool, 3> periodic = {layout_.periodic(0), layout_.periodic(1), layout_.periodic(2)};
-  matrix_ = assemble_cell_poisson(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm())), fine_cell_level(layout_), periodic, boundaries_);
+  matrix_ = assemble_cell_poisson(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm())), fine_cell_level(layout_),
+                                  layout_.periodic_axes(), boundaries_);
   if (boundaries_.all_neumann()) {
     MatNullSpace constants = nullptr;
     CLUMPFLOW_PETSC(MatNullSpaceCreate(PetscObjectComm(reinterpret_cast<PetscObject>(matrix_)), PETSC_TRUE, 0, nullptr, &constants));

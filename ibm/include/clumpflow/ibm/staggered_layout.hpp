@@ -42,6 +42,7 @@ class StaggeredLayout {
   [[nodiscard]] PetscInt cell_slot() const { return cell_slot_; }
 
   [[nodiscard]] bool periodic(int d) const { return periodic_[static_cast<std::size_t>(d)]; }
+  [[nodiscard]] const std::array<bool, 3>& periodic_axes() const { return periodic_; }
   /// Width of cell `index` along d; on a periodic axis indices outside [0, n) wrap.
   [[nodiscard]] double cell_width(int d, PetscInt index) const { return axis(d).width(static_cast<std::size_t>(wrapped(d, index))); }
   /// Centre of cell `index` along d and position of its low face; on a periodic axis, indices outside
