@@ -1,7 +1,8 @@
 include(GoogleTest)
 
 # clumpflow_add_gtest(NAME LABEL [PETSC_MAIN] SOURCES... LIBS...): one GoogleTest executable whose tests
-# carry LABEL. PETSC_MAIN: the test main initialises PETSc (and MPI) around the tests.
+# carry LABEL, with tests/support on its include path. PETSC_MAIN: the test main initialises PETSc (and MPI)
+# around the tests.
 function(clumpflow_add_gtest name label)
   cmake_parse_arguments(ARG "PETSC_MAIN" "" "SOURCES;LIBS" ${ARGN})
   if(ARG_PETSC_MAIN)
@@ -11,6 +12,7 @@ function(clumpflow_add_gtest name label)
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main clumpflow::options)
   endif()
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(${name} PRIVATE
     CLUMPFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CLUMPFLOW_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

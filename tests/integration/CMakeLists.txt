@@ -4,5 +4,4 @@ clumpflow_add_gtest(cli_integration_tests integration
           aoa_sweep_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json fmt::fmt clumpflow::dem_run clumpflow::core_hdf5)
 target_compile_definitions(cli_integration_tests PRIVATE CLUMPFLOW_BINARY="$<TARGET_FILE:clumpflow>")
-target_include_directories(cli_integration_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 add_dependencies(cli_integration_tests clumpflow)

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_directory.hpp"
+
 namespace clumpflow::test {
 
 CommandResult run_clumpflow(const std::string& arguments) {
@@ -52,12 +54,7 @@ int wait_for(const BackgroundRun& run) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string make_temp_directory(const std::string& stem) {
-  const auto path = std::filesystem::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(path);
-  std::filesystem::create_directories(path);
-  return path.string();
-}
+std::string make_temp_directory(const std::string& stem) { return fresh_scratch_directory(stem).string(); }
 
 std::string write_file(const std::string& directory, const std::string& name, const std::string& content) {
   const std::string path = directory + "/" + name;

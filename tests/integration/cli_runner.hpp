@@ -26,7 +26,7 @@ struct BackgroundRun {
 /// Waits for the process; returns its exit status, or 128 + signal number if a signal ended it.
 int wait_for(const BackgroundRun& run);
 
-/// A fresh empty directory under the system temp directory.
+/// A fresh empty directory under the system temp directory, removed when the test program exits.
 [[nodiscard]] std::string make_temp_directory(const std::string& stem);
 
 /// Writes `content` to directory/name and returns the path.

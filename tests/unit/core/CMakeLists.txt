@@ -1,7 +1,6 @@
 clumpflow_add_gtest(core_unit_tests unit
   SOURCES number_parsing_test.cpp atomic_file_test.cpp scene_node_test.cpp xdmf_test.cpp progress_test.cpp
   LIBS clumpflow::core)
-target_include_directories(core_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 clumpflow_add_gtest(core_hdf5_unit_tests unit
   SOURCES hdf5_file_test.cpp
   LIBS clumpflow::core_hdf5)

@@ -1,20 +1,18 @@
 // hdf5::File: values, shapes and attributes read back exactly; errors name the file; atomic writes keep the old file.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
 #include <limits>
 
 #include "clumpflow/core/hdf5_file.hpp"
+#include "scratch_directory.hpp"
 
 namespace clumpflow::hdf5 {
 namespace {
 
 std::filesystem::path temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("clumpflow_hdf5_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir / name;
+  return test::scratch_directory("clumpflow_hdf5_test") / name;
 }
 
 TEST(Hdf5File, RoundTripsDatasetsAndAttributesExactly) {

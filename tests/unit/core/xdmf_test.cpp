@@ -1,10 +1,10 @@
 // XDMF text: parsed back by an independent XML parser, the structure ParaView's reader expects is there.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
 #include "clumpflow/core/xdmf.hpp"
+#include "scratch_directory.hpp"
 #include "xml_parse.hpp"
 
 namespace clumpflow::xdmf {
@@ -22,7 +22,7 @@ TEST(Xdmf, TemporalPolyvertexCollectionIsWellFormedWithEveryGrid) {
                        {"id", AttributeType::scalar, {"p&q.h5:/spheres/id", {5 + k}, NumberType::integer, 8}}};
     grids.push_back(grid);
   }
-  const auto path = std::filesystem::temp_directory_path() / ("clumpflow_xdmf_" + std::to_string(::getpid()) + ".xdmf");
+  const auto path = test::scratch_directory("clumpflow_xdmf") / "collection.xdmf";
   std::ofstream(path) << temporal_polyvertex_collection("all spheres", grids);
   const auto root = test::parse_xml_file(path.string());
   ASSERT_TRUE(root.has_value()) << "not well-formed";

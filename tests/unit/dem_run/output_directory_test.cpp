@@ -1,23 +1,18 @@
 // The output directory rules: a previous run is never mixed into, a resume clears only what came after its checkpoint.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem_run/output_directory.hpp"
+#include "scratch_directory.hpp"
 
 namespace clumpflow::dem_run {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_directory(const std::string& stem) {
-  const auto dir = fs::temp_directory_path() / (stem + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_directory(const std::string& stem) { return test::fresh_scratch_directory(stem); }
 
 void touch(const fs::path& path) { std::ofstream(path) << "x"; }
 

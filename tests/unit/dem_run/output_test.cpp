@@ -2,7 +2,6 @@
 // with an independent XML parser and each of its references names an HDF5 dataset of the stated shape, and an engine
 // restored from a checkpoint file continues exactly as the uninterrupted one.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <fstream>
 
@@ -13,17 +12,13 @@
 #include "clumpflow/dem/insertion.hpp"
 #include "clumpflow/dem_run/checkpoint.hpp"
 #include "clumpflow/dem_run/snapshot.hpp"
+#include "scratch_directory.hpp"
 #include "xml_parse.hpp"
 
 namespace clumpflow::dem_run {
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path temp_dir(const std::string& name) { return test::fresh_scratch_directory(name); }
 
 /// Trimers with friction and CDT rolling resistance, shaken in a box without gravity (all contacts have history).
 dem::Engine make_engine() {

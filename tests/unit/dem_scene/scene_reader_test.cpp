@@ -1,7 +1,6 @@
 // Scene reader (docs/dem_scene.md): a complete scene gives the engine objects written in it, checked against
 // closed forms written here; every kind of bad input is refused with file:line:col (key.path), value, expectation.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -11,6 +10,7 @@
 
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem_scene/scene.hpp"
+#include "scratch_directory.hpp"
 
 namespace clumpflow::dem_scene {
 namespace {
@@ -83,8 +83,7 @@ time:
 )";
 
 std::string scene_directory() {
-  const auto dir = std::filesystem::temp_directory_path() / ("clumpflow_scene_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratch_directory("clumpflow_scene_test");
   std::ofstream(dir / "pair.txt") << "# two spheres of r = 0.5 mm touching at a point\n0 0 0 5e-4\n1e-3 0 0 5e-4\n";
   return dir.string();
 }

@@ -2,7 +2,6 @@
 // written in the scene, bad input is refused at its key; one integration check per cone outcome (a sphere
 // larger than the orifice rests on the cone face at the closed-form height, a smaller one falls through freely).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/dem/mesh_wall.hpp"
 #include "clumpflow/dem_scene/scene.hpp"
+#include "scratch_directory.hpp"
 
 namespace clumpflow::dem_scene {
 namespace {
@@ -47,11 +47,7 @@ const std::string kCone = R"(  funnel:
     radii: [1.0e-3, 11.0e-3]
     material: steel)";
 
-std::filesystem::path directory() {
-  const auto dir = std::filesystem::temp_directory_path() / ("clumpflow_wall_readers_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path directory() { return test::scratch_directory("clumpflow_wall_readers_test"); }
 
 std::filesystem::path write_scene(const std::string& text) {
   const auto path = directory() / "scene.yaml";
