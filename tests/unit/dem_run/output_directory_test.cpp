@@ -12,8 +12,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_directory(const std::string& stem) { return test::fresh_scratch_directory(stem); }
-
 void touch(const fs::path& path) { std::ofstream(path) << "x"; }
 
 TEST(OutputDirectory, DefaultIsNextToTheScene) {
@@ -21,7 +19,7 @@ TEST(OutputDirectory, DefaultIsNextToTheScene) {
 }
 
 TEST(OutputDirectory, ResumeRemovesTemporariesAndLaterSnapshotsOnly) {
-  const auto dir = fresh_directory("clumpflow_outdir_resume");
+  const auto dir = test::fresh_scratch_directory("clumpflow_outdir_resume");
   for (const char* name : {"particles_000000.h5", "particles_000001.h5", "particles_000002.h5", "particles_000003.h5",
                            "checkpoint.h5", "checkpoint.h5.tmp.4242", "particles_000004.h5.tmp.17", "summary.json",
                            "notes.txt", "particles_1.h5", "checkpoint.h5.tmp.x"})
@@ -39,7 +37,7 @@ TEST(OutputDirectory, ResumeRemovesTemporariesAndLaterSnapshotsOnly) {
 }
 
 TEST(OutputDirectory, NewRunRefusesAPreviousRunUnlessOverwriting) {
-  const auto dir = fresh_directory("clumpflow_outdir_new");
+  const auto dir = test::fresh_scratch_directory("clumpflow_outdir_new");
   touch(dir / "notes.txt");
   EXPECT_NO_THROW(prepare_new_run_directory(dir, false));  // foreign files are no run
   touch(dir / "summary.json");

@@ -18,8 +18,6 @@
 namespace clumpflow::dem_run {
 namespace {
 
-std::filesystem::path temp_dir(const std::string& name) { return test::fresh_scratch_directory(name); }
-
 /// Trimers with friction and CDT rolling resistance, shaken in a box without gravity (all contacts have history).
 dem::Engine make_engine() {
   dem::MaterialTable materials;
@@ -50,7 +48,7 @@ dem::Engine make_engine() {
 TEST(DemOutput, SnapshotReadsBackAsTheEngineHeldIt) {
   dem::Engine engine = make_engine();
   engine.run(500);
-  const auto path = temp_dir("clumpflow_snapshot") / snapshot_file_name(3);
+  const auto path = test::fresh_scratch_directory("clumpflow_snapshot") / snapshot_file_name(3);
   EXPECT_EQ(path.filename(), "particles_000003.h5");
   write_snapshot(engine, path);
   const SnapshotData data = read_snapshot(path);
@@ -82,7 +80,7 @@ TEST(DemOutput, SnapshotReadsBackAsTheEngineHeldIt) {
 
 TEST(DemOutput, XdmfOfSnapshotsParsesAndPointsAtTheDatasets) {
   dem::Engine engine = make_engine();
-  const auto dir = temp_dir("clumpflow_xdmf_snapshots");
+  const auto dir = test::fresh_scratch_directory("clumpflow_xdmf_snapshots");
   std::vector<xdmf::PolyvertexGrid> grids;
   for (std::size_t k = 0; k < 3; ++k) {
     write_snapshot(engine, dir / snapshot_file_name(k));
@@ -131,7 +129,7 @@ TEST(DemOutput, EngineRestoredFromACheckpointFileContinuesBitForBit) {
   record.snapshots = {{0, 0.0, 90}, {3000, original.time(), 90}};
   record.wall_seconds = 1.25;
   record.initial_energy = {1.0, 2.0, -3.0, 0.5};
-  const auto path = temp_dir("clumpflow_checkpoint") / "checkpoint.h5";
+  const auto path = test::fresh_scratch_directory("clumpflow_checkpoint") / "checkpoint.h5";
   write_checkpoint(path, state, record);
   const Checkpoint read = read_checkpoint(path);
   EXPECT_EQ(read.run.scene_fingerprint, record.scene_fingerprint);
@@ -158,7 +156,7 @@ TEST(DemOutput, EngineRestoredFromACheckpointFileContinuesBitForBit) {
 }
 
 TEST(DemOutput, ACorruptCheckpointIsBadInputNamingTheFile) {
-  const auto dir = temp_dir("clumpflow_bad_checkpoint");
+  const auto dir = test::fresh_scratch_directory("clumpflow_bad_checkpoint");
   std::ofstream(dir / "checkpoint.h5") << "not a checkpoint";
   try {
     (void)read_checkpoint(dir / "checkpoint.h5");
