@@ -23,6 +23,13 @@ add_test(NAME ibm_stokes_spheroid
           --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/stokes_spheroid)
 set_tests_properties(ibm_stokes_spheroid PROPERTIES LABELS validation TIMEOUT 10800)
 
+# Tetrahedron clump at Re 10 and 100 over 0-90 degrees (D/h 12): the sweep's coefficients against the body's mirror
+# and two-fold symmetries (about an hour on 2 cores, studies/aoa_sweep/README.md).
+add_test(NAME ibm_tetrahedron_aoa_symmetry
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/aoa_sweep/run.py ${PROJECT_SOURCE_DIR}/studies/aoa_sweep/tetrahedron.yaml
+          --check --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/aoa_tetrahedron)
+set_tests_properties(ibm_tetrahedron_aoa_symmetry PROPERTIES LABELS validation TIMEOUT 14400)
+
 # DEM poured bed: interior packing fraction of a poured frictional bed (1–2.5 min in Release).
 clumpflow_add_gtest(dem_validation_tests validation
   SOURCES dem_poured_bed_validation.cpp
