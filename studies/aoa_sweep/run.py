@@ -39,24 +39,30 @@ def read_table(path):
         return list(csv.DictReader(f))
 
 
-def symmetry_failures(rows, tolerance):
-    """Every relation of the module docstring that the table misses, as text, with the margin it missed by."""
-    failures = []
+def symmetry_deviations(rows):
+    """Every relation of the module docstring that the table can test: (column, text, |deviation| / c_D)."""
+    deviations = []
     by_case = {(float(r["reynolds"]), float(r["angle_deg"])): r for r in rows}
     for (re, angle), row in sorted(by_case.items()):
-        scale = tolerance * float(row["c_d"])
+        cd = float(row["c_d"])
         partner = by_case.get((re, 90.0 - angle))
         for column, sign, zero_on_axes, zero_at_45 in RELATIONS:
             value = float(row[column])
             if (zero_on_axes and angle in (0.0, 90.0)) or (zero_at_45 and angle == 45.0):
-                if not abs(value) <= scale:
-                    failures.append(f"Re {re:g}, {angle:g} deg: {column} = {value:.3e}, expected 0 (|.| <= {scale:.3e})")
+                deviations.append((column, f"Re {re:g}, {angle:g} deg: {column} = {value:.3e}, expected 0", abs(value) / cd))
             if partner is not None and angle < 90.0 - angle:
                 other = float(partner[column])
-                if not abs(value - sign * other) <= scale:
-                    failures.append(f"Re {re:g}: {column}({angle:g}) = {value:.4e} against {'+' if sign > 0 else '-'}"
-                                    f"{column}({90 - angle:g}) = {sign * other:.4e} (|difference| > {scale:.3e})")
-    return failures
+                deviations.append((column, f"Re {re:g}: {column}({angle:g}) = {value:.4e} against {'+' if sign > 0 else '-'}"
+                                   f"{column}({90 - angle:g}) = {sign * other:.4e}", abs(value - sign * other) / cd))
+    return deviations
+
+
+def print_largest_deviations(deviations):
+    """The worst case of each column, as a fraction of c_D: what the tolerance is compared with."""
+    for column, *_ in RELATIONS:
+        worst = max((d for d in deviations if d[0] == column), key=lambda d: d[2], default=None)
+        if worst is not None:
+            print(f"largest {column} deviation: {100 * worst[2]:.3f} % of c_D ({worst[1]})")
 
 
 def print_table(rows):
@@ -102,7 +108,9 @@ def main():
     rows = read_table(table)
     print_table(rows)
     print_pairs(rows)
-    failures = symmetry_failures(rows, args.tolerance)
+    deviations = symmetry_deviations(rows)
+    print_largest_deviations(deviations)
+    failures = [f"{text} (|deviation| {100 * ratio:.2f} % of c_D)" for _, text, ratio in deviations if not ratio <= args.tolerance]
     failures += [f"{r['case']}: status {r['status']}" for r in rows if r["status"] != "converged"]
     for failure in failures:
         print("CHECK FAILED:" if args.check else "missed:", failure)
