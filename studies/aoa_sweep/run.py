@@ -3,7 +3,7 @@
 body's symmetry, an exact property of the flow that the Cartesian grid does not share: the body is turned on a fixed
 grid, so each angle sees it on the grid differently.
 For a body with the mirror plane x = y and two-fold axes along x and y of its own frame (the regular tetrahedron
-with vertices (+-c, +-c, +-c), an even number of minus signs; the cube), with the flow e = (cos a, sin a, 0) in
+with vertices (+-c, +-c, +-c), an even number of minus signs; the axis-aligned cube clump), with the flow e = (cos a, sin a, 0) in
 that frame and the solver's lift y along (-sin a, cos a, 0), z the body's z:
 - the mirror x <-> y maps angle a to 90 - a: c_D, c_L,z and c_T,y are equal there, c_L,y, c_T,x and c_T,z opposite
   (a force is a vector, a torque a pseudovector: it gains the mirror's determinant -1);
