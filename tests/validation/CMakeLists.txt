@@ -24,7 +24,7 @@ add_test(NAME ibm_stokes_spheroid
 set_tests_properties(ibm_stokes_spheroid PROPERTIES LABELS validation TIMEOUT 10800)
 
 # Tetrahedron clump at Re 10 and 100 over 0-90 degrees (D/h 12): the sweep's coefficients against the body's mirror
-# and two-fold symmetries (about an hour on 2 cores, studies/aoa_sweep/README.md).
+# and two-fold symmetries (33 minutes on 2 ranks in session 10, studies/aoa_sweep/README.md).
 add_test(NAME ibm_tetrahedron_aoa_symmetry
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/aoa_sweep/run.py ${PROJECT_SOURCE_DIR}/studies/aoa_sweep/tetrahedron.yaml
           --check --binary $<TARGET_FILE:clumpflow> --output ${PROJECT_BINARY_DIR}/studies/aoa_tetrahedron)
