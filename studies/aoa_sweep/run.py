@@ -19,7 +19,7 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(os.path.dirname(HERE), "common"))
-from ibm_cases import DEFAULT_BINARY, ROOT  # noqa: E402
+from ibm_cases import DEFAULT_BINARY, ROOT, mpiexec_command  # noqa: E402
 
 # (column, sign under the mirror x <-> y, zero at 0 and 90 degrees, zero at 45 degrees)
 RELATIONS = [("c_d", +1, False, False), ("c_l_y", -1, True, True), ("c_l_z", +1, True, False),
@@ -27,10 +27,7 @@ RELATIONS = [("c_d", +1, False, False), ("c_l_y", -1, True, True), ("c_l_z", +1,
 
 
 def run_sweep(study, output, binary, ranks):
-    command = ["mpiexec", "-n", str(ranks)]
-    if os.geteuid() == 0:
-        command.append("--allow-run-as-root")
-    command += [binary, "study", "aoa-sweep", study, "-o", output, "--quiet"]
+    command = mpiexec_command(ranks) + [binary, "study", "aoa-sweep", study, "-o", output, "--quiet"]
     return subprocess.run(command, check=False).returncode
 
 

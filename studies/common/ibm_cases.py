@@ -33,6 +33,16 @@ def finished_summary(folder):
         return None
 
 
+def mpiexec_command(ranks):
+    """The mpiexec prefix of a study's runs on `ranks` ranks."""
+    command = ["mpiexec", "-n", str(ranks)]
+    if ranks == 1:  # Open MPI binds a lone rank to core 0: two one-rank studies side by side would share it
+        command += ["--bind-to", "none"]
+    if os.geteuid() == 0:
+        command.append("--allow-run-as-root")
+    return command
+
+
 def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_options=(), run=True):
     """Runs one case into output/name (scene written to output/name.yaml) unless it finished, resuming it from its
     checkpoint if a run of it was killed (same number of ranks); returns its summary or None."""
@@ -43,12 +53,7 @@ def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_opt
         scene = os.path.join(output, name + ".yaml")
         with open(scene, "w") as f:
             f.write(scene_text)
-        command = ["mpiexec", "-n", str(ranks)]
-        if ranks == 1:  # Open MPI binds a lone rank to core 0: two one-rank studies side by side would share it
-            command += ["--bind-to", "none"]
-        if os.geteuid() == 0:
-            command.append("--allow-run-as-root")
-        command += [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
+        command = mpiexec_command(ranks) + [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
         resuming = os.path.exists(os.path.join(folder, "checkpoint.h5"))  # a case killed part way continues from its checkpoint
         if resuming:
             command.append("--resume")
