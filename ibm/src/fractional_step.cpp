@@ -15,6 +15,21 @@ namespace {
 constexpr double kPoissonTolerance = 1e-6;
 constexpr double kViscousTolerance = 1e-8;
 
+// A log stage or event by name, registered once per process (several solvers may share it).
+PetscLogStage log_stage(const std::string& name) {
+  PetscLogStage stage = -1;
+  CLUMPFLOW_PETSC(PetscLogStageGetId(name.c_str(), &stage));
+  if (stage < 0) CLUMPFLOW_PETSC(PetscLogStageRegister(name.c_str(), &stage));
+  return stage;
+}
+
+PetscLogEvent log_event(const std::string& name) {
+  PetscLogEvent event = -1;
+  CLUMPFLOW_PETSC(PetscLogEventGetId(name.c_str(), &event));
+  if (event < 0) CLUMPFLOW_PETSC(PetscLogEventRegister(name.c_str(), DM_CLASSID, &event));
+  return event;
+}
+
 double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
   const double smallest = layout.smallest_cell_width();
   return nu * dt / (smallest * smallest);
@@ -22,15 +37,16 @@ double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
 }  // namespace
 
 FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
-                               const FlowBoundaries& boundaries)
-    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step), projection_(layout, kPoissonTolerance) {
+                               const FlowBoundaries& boundaries, const std::string& prefix)
+    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step),
+      projection_(layout, kPoissonTolerance, prefix + "_pressure_") {
   boundaries_.validate();
   for (int d = 0; d < 3; ++d) {
     if (boundaries_.periodic(d) != layout_.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
   }
   helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
   CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
-  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, "ibm_velocity_"));
+  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, (prefix + "_velocity_").c_str()));
   CLUMPFLOW_PETSC(KSPSetOperators(velocity_ksp_, helmholtz_, helmholtz_));
   CLUMPFLOW_PETSC(KSPSetType(velocity_ksp_, KSPGMRES));
   CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, kViscousTolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
@@ -47,14 +63,10 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
     CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
   }
   for (Vec* v : {&pressure_, &phi_}) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), v));
-  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm predict", &predict_stage_));
-  if (predict_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm predict", &predict_stage_));
-  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm force", &force_stage_));
-  if (force_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm force", &force_stage_));
-  CLUMPFLOW_PETSC(PetscLogStageGetId("ibm project", &project_stage_));
-  if (project_stage_ < 0) CLUMPFLOW_PETSC(PetscLogStageRegister("ibm project", &project_stage_));
-  CLUMPFLOW_PETSC(PetscLogEventGetId("IbmConvection", &convection_event_));  // -log_view's line for the convective term
-  if (convection_event_ < 0) CLUMPFLOW_PETSC(PetscLogEventRegister("IbmConvection", DM_CLASSID, &convection_event_));
+  predict_stage_ = log_stage(prefix + " predict");
+  force_stage_ = log_stage(prefix + " force");
+  project_stage_ = log_stage(prefix + " project");
+  convection_event_ = log_event(prefix + " convection");  // -log_view's line for the convective term
 }
 
 FractionalStep::~FractionalStep() {
@@ -75,8 +87,7 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
   projection_.operators().gradient(pressure_, pressure_gradient_);
   CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
-  if (forcing_) forcing_->add_carried_force(rhs_, dt_);                    // + dt S F (last step's body forcing)
-  if (body_force_ && time_ >= body_force_start_ && time_ < body_force_end_) CLUMPFLOW_PETSC(VecAXPY(rhs_, dt_, body_force_));  // + dt f
+  for (MomentumSource* source : sources_) source->add_to_rhs(rhs_, dt_, time_);  // + dt f
   set_boundary_rows(rhs_);
   CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
   balance_outflow(velocity_);
@@ -147,9 +158,9 @@ void FractionalStep::project_and_correct(StepStats& stats) {
 StepStats FractionalStep::step() {
   StepStats stats;
   predict(stats);
-  if (forcing_) {
+  if (!sources_.empty()) {
     CLUMPFLOW_PETSC(PetscLogStagePush(force_stage_));
-    stats.forcing = forcing_->apply(velocity_, dt_);
+    for (MomentumSource* source : sources_) source->correct_prediction(velocity_, dt_, time_);
     CLUMPFLOW_PETSC(PetscLogStagePop());
   }
   project_and_correct(stats);

@@ -110,9 +110,9 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   const double nu = 1.0 / scene.reynolds, speed = 1.0;
   const TimeStep time_step = choose_time_step(scene.cfl, scene.viscous_number_max, grid.spacing, speed, nu);
   const double dt = time_step.dt;
-  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic));
+  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic), "ibm");
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
-  solver.set_body(&forcing);
+  solver.add_source(forcing);
   // a scene's wake perturbation acts for its duration; the end criterion samples only the flow after it
   std::optional<WakePerturbation> perturbation;
   if (scene.perturbation) {
@@ -123,7 +123,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                         fmt::format("low {} {} {}, high {} {} {}", box.low.x(), box.low.y(), box.low.z(), box.high.x(), box.high.y(), box.high.z()),
                         "a box holding interior faces of the grid (solver frame, d_V from the centre of mass)");
     }
-    solver.set_temporary_body_force(perturbation->acceleration(), perturbation->start(), perturbation->end());
+    solver.add_source(*perturbation);
   }
   const double measured_from = perturbation ? perturbation->end() : 0.0;
   const double earliest_end = std::max(measured_from, scene.end.minimum_time);
@@ -193,8 +193,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       step_seconds.push_back(seconds);
       pressure_iterations += stats.pressure_iterations;
       velocity_iterations += stats.velocity_iterations;
-      const Eigen::Vector3d cf = stats.forcing.body_force / dynamic_pressure_area;
-      const Eigen::Vector3d ct = stats.forcing.body_torque / dynamic_pressure_area;  // on (1/2) U^2 (pi d_V^2/4) d_V
+      const Eigen::Vector3d cf = forcing.last().body_force / dynamic_pressure_area;
+      const Eigen::Vector3d ct = forcing.last().body_torque / dynamic_pressure_area;  // on (1/2) U^2 (pi d_V^2/4) d_V
       last = {cf.x(), cf.y(), cf.z(), ct.x(), ct.y(), ct.z()};
       last_control_volume = control_volume.force(solver.velocity(), solver.pressure(), dt) / dynamic_pressure_area;
 
@@ -217,7 +217,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                                       kCflLimit, steps, solver.time(), locate_fastest_velocity(layout, solver.velocity())));
       }
       if (steps % scene.force_interval == 0) {
-        history.write({steps, solver.time(), cf, ct, last_control_volume, stats.forcing.max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
+        history.write({steps, solver.time(), cf, ct, last_control_volume, forcing.last().max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
       }
       const bool measuring = solver.time() >= measured_from - 1e-9 * dt;
       if (measuring) monitors.add_step(solver.time(), last);

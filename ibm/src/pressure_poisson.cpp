@@ -9,23 +9,24 @@
 
 namespace clumpflow::ibm {
 
-PressureMultigrid multigrid_choice() {
+PressureMultigrid multigrid_choice(const std::string& prefix) {
   char value[64] = "";
   PetscBool given = PETSC_FALSE;
-  CLUMPFLOW_PETSC(PetscOptionsGetString(nullptr, "ibm_pressure_", "-multigrid", value, sizeof value, &given));
+  CLUMPFLOW_PETSC(PetscOptionsGetString(nullptr, prefix.c_str(), "-multigrid", value, sizeof value, &given));
   const std::string choice = given ? value : "geometric";
   if (choice == "geometric") return PressureMultigrid::geometric;
   if (choice == "algebraic") return PressureMultigrid::algebraic;
-  throw_input_error("command line", "-ibm_pressure_multigrid", choice, "geometric or algebraic");
+  throw_input_error("command line", "-" + prefix + "multigrid", choice, "geometric or algebraic");
 }
 
-PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance)
+PressurePoisson::PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance,
+                                 const std::string& prefix)
     : layout_(layout), boundaries_(boundaries) {
-  const PressureMultigrid multigrid = multigrid_choice();  // a bad choice is refused before anything is allocated
+  const PressureMultigrid multigrid = multigrid_choice(prefix);  // a bad choice is refused before anything is allocated
   assemble();
   MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm()));
   CLUMPFLOW_PETSC(KSPCreate(comm, &ksp_));
-  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(ksp_, "ibm_pressure_"));
+  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(ksp_, prefix.c_str()));
   CLUMPFLOW_PETSC(KSPSetOperators(ksp_, matrix_, matrix_));
   CLUMPFLOW_PETSC(KSPSetType(ksp_, KSPCG));
   PC pc = nullptr;

@@ -5,8 +5,8 @@
 
 namespace clumpflow::ibm {
 
-Projection::Projection(const StaggeredLayout& layout, double relative_tolerance)
-    : layout_(layout), operators_(layout), poisson_(layout, PressureBoundaries{}, relative_tolerance) {
+Projection::Projection(const StaggeredLayout& layout, double relative_tolerance, const std::string& prefix)
+    : layout_(layout), operators_(layout), poisson_(layout, PressureBoundaries{}, relative_tolerance, prefix) {
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), &divergence_));
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), &gradient_));
 }

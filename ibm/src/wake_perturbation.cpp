@@ -31,4 +31,8 @@ WakePerturbation::WakePerturbation(const StaggeredLayout& layout, const WakePert
 
 WakePerturbation::~WakePerturbation() { VecDestroy(&field_); }
 
+void WakePerturbation::add_to_rhs(Vec rhs, double dt, double time) {
+  if (time >= start_ && time < end_) CLUMPFLOW_PETSC(VecAXPY(rhs, dt, field_));  // + dt f
+}
+
 }  // namespace clumpflow::ibm

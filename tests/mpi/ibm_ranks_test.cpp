@@ -18,7 +18,7 @@ TEST(IbmRanks, PoissonSolutionIndependentOfRankCount) {
   MPI_Comm_size(PETSC_COMM_WORLD, &size);
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   ASSERT_GE(size, 2) << "run this executable with mpiexec -n 2";
-  PetscOptionsSetValue(nullptr, "-ibm_pressure_ksp_rtol", "1e-12");  // compare to well below the discretisation error
+  PetscOptionsSetValue(nullptr, "-flow_pressure_ksp_rtol", "1e-12");  // compare to well below the discretisation error
   const auto axis = test::unit_axis(1.0 / 20, 0.3, 0.7, 1.1);
   const auto parallel = test::solve_manufactured(PETSC_COMM_WORLD, {axis, axis, axis}, ibm::PressureBoundaries{}, test::cosine_solution);
   double serial_error = 0.0;

@@ -50,12 +50,12 @@ TEST(CellMultigrid, InterpolationReproducesLinearFieldsOnEveryLevel) {
 namespace {
 // The manufactured Dirichlet problem on a grid stretched by 1.1 outside [0.3, 0.7]^3, with either preconditioner.
 test::PoissonError stretched_dirichlet(int cells_per_unit, const char* multigrid) {
-  PetscOptionsSetValue(nullptr, "-ibm_pressure_multigrid", multigrid);
+  PetscOptionsSetValue(nullptr, "-flow_pressure_multigrid", multigrid);
   const auto axis = test::unit_axis(1.0 / cells_per_unit, 0.3, 0.7, 1.1);
   ibm::PressureBoundaries dirichlet;
   for (auto& a : dirichlet.face) a = {ibm::PressureBoundary::dirichlet_zero, ibm::PressureBoundary::dirichlet_zero};
   const auto result = test::solve_manufactured(PETSC_COMM_SELF, {axis, axis, axis}, dirichlet, test::sine_solution);
-  PetscOptionsClearValue(nullptr, "-ibm_pressure_multigrid");
+  PetscOptionsClearValue(nullptr, "-flow_pressure_multigrid");
   return result;
 }
 }  // namespace
@@ -76,7 +76,7 @@ TEST(CellMultigrid, IterationsStayFlatOnStretchedGrids) {
   EXPECT_LE(many.iterations, 1.5 * few.iterations + 2);
 }
 
-// The same for the alternative kept under -ibm_pressure_multigrid algebraic (GAMG): flat as well.
+// The same for the alternative kept under -flow_pressure_multigrid algebraic (GAMG): flat as well.
 TEST(CellMultigrid, AlgebraicIterationsStayFlatOnStretchedGridsToo) {
   const auto few = stretched_dirichlet(10, "algebraic"), many = stretched_dirichlet(40, "algebraic");
   std::printf("algebraic multigrid (GAMG) + CG iterations to rtol 1e-8 on the stretched grid: h = 1/10 %d, 1/40 %d\n", int(few.iterations),

@@ -34,7 +34,7 @@ TEST(WakePerturbation, TheFieldHoldsTheAccelerationOnTheFacesInsideItsBoxOnly) {
   const auto y = ibm::make_stretched_axis({-2.0, 2.0, -0.5, 0.5, 0.125, 1.1}, "y");
   const ibm::StaggeredLayout layout(PETSC_COMM_SELF, {x, y, y});
   const Eigen::Vector3d low(0.5, -0.5, -0.5), high(1.5, 0.5, 0.5), acceleration(0.0, 0.3, -0.1);
-  const ibm::WakePerturbation perturbation(layout, push(acceleration, low, high, 1.0, 2.0));
+  ibm::WakePerturbation perturbation(layout, push(acceleration, low, high, 1.0, 2.0));
   EXPECT_EQ(perturbation.start(), 1.0);
   EXPECT_EQ(perturbation.end(), 3.0);
   const ibm::StagArrayRead field(layout.face_dm(), perturbation.acceleration());
@@ -62,14 +62,14 @@ TEST(WakePerturbation, AUniformPushGivesTheStreamItsImpulseAndNothingBeforeItSta
   const ibm::StaggeredLayout layout(PETSC_COMM_SELF, {x, y, y}, {false, true, true});
   const double dt = 0.05, a = 0.2;
   // solves to 1e-12 relative (defaults 1e-8, 1e-6), so that their residuals stay far below what is checked
-  PetscOptionsSetValue(nullptr, "-ibm_velocity_ksp_rtol", "1e-12");
-  PetscOptionsSetValue(nullptr, "-ibm_pressure_ksp_rtol", "1e-12");
+  PetscOptionsSetValue(nullptr, "-flow_velocity_ksp_rtol", "1e-12");
+  PetscOptionsSetValue(nullptr, "-flow_pressure_ksp_rtol", "1e-12");
   ibm::FractionalStep solver(layout, 0.01, dt, ibm::FlowBoundaries::stream(1.0, true));
-  PetscOptionsClearValue(nullptr, "-ibm_velocity_ksp_rtol");
-  PetscOptionsClearValue(nullptr, "-ibm_pressure_ksp_rtol");
+  PetscOptionsClearValue(nullptr, "-flow_velocity_ksp_rtol");
+  PetscOptionsClearValue(nullptr, "-flow_pressure_ksp_rtol");
   // acts on the steps starting at t = 0.1, 0.15, 0.2, 0.25 (start 0.075, end 0.275): impulse 4 dt a
-  const ibm::WakePerturbation perturbation(layout, push({0.0, a, 0.0}, {-10.0, -10.0, -10.0}, {10.0, 10.0, 10.0}, 0.075, 0.2));
-  solver.set_temporary_body_force(perturbation.acceleration(), perturbation.start(), perturbation.end());
+  ibm::WakePerturbation perturbation(layout, push({0.0, a, 0.0}, {-10.0, -10.0, -10.0}, {10.0, 10.0, 10.0}, 0.075, 0.2));
+  solver.add_source(perturbation);
   {
     const ibm::StagArrayWrite u(layout.face_dm(), solver.velocity());
     ibm::for_each_owned_face(layout, 0, [&](const Index3& f) { u.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] = 1.0; });

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "clumpflow/ibm/marker_transfer.hpp"
+#include "clumpflow/ibm/momentum_source.hpp"
 
 namespace clumpflow::ibm {
 
@@ -25,7 +26,8 @@ struct ForcingResult {
   double max_marker_slip = 0.0;                           ///< max |I(u)| at the markers after the last iteration
 };
 
-class DirectForcing {
+/// As a momentum source: add_to_rhs spreads the carried force, correct_prediction applies the forcing (`last()`).
+class DirectForcing final : public MomentumSource {
  public:
   DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
                 const Eigen::Vector3d& torque_origin);
@@ -36,6 +38,11 @@ class DirectForcing {
   /// Forces `velocity` towards zero at the markers (dt: the time step); the result's force and torque include the
   /// carried force, which becomes the total applied in this step. Sums are over all ranks.
   ForcingResult apply(Vec velocity, double dt);
+
+  void add_to_rhs(Vec rhs, double dt, double /*time*/) override { add_carried_force(rhs, dt); }
+  void correct_prediction(Vec velocity, double dt, double /*time*/) override { last_ = apply(velocity, dt); }
+  /// The result of the last correct_prediction: the body force and torque of the last step.
+  [[nodiscard]] const ForcingResult& last() const { return last_; }
 
   [[nodiscard]] const MarkerTransfer& transfer() const { return transfer_; }
   /// The carried marker force densities of the local markers (transfer().local_markers() order), for checkpoints.
@@ -49,6 +56,7 @@ class DirectForcing {
   Eigen::Vector3d torque_origin_;
   std::vector<Eigen::Vector3d> velocities_, forces_;
   std::vector<Eigen::Vector3d> carried_;  ///< marker force densities applied so far (carried to the next step)
+  ForcingResult last_;
 };
 
 }  // namespace clumpflow::ibm

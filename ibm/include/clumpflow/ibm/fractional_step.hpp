@@ -3,21 +3,25 @@
 /// @brief Incompressible Navier-Stokes time step on the MAC grid, per unit density:
 ///   predict  (I - dt nu/2 L) u* = u^n + dt [ -(3/2 N^n - 1/2 N^(n-1)) + nu/2 L u^n - G p^n ]
 ///            (Crank-Nicolson viscous, Adams-Bashforth 2 convection; Euler convection on the first step)
-///   force    multi-direct forcing of a fixed body on u*          (direct_forcing.hpp, if a body is set)
+///   sources  every momentum source adds dt f to the right-hand side above and may then correct u*
+///            (momentum_source.hpp; e.g. the direct forcing of a fixed body)
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
 /// Boundary faces take their new values before the solve (inflow U, walls 0, outflow by the first-order
 /// upwind convective update u_b -= U dt (u_b - u_b-1)/dx); the outflow is then shifted uniformly so the
 /// box's net flux is zero, which the all-Neumann projection needs.
-/// The viscous system is solved by a KSP with prefix "ibm_velocity_" (GMRES + Jacobi, or GAMG when nu dt/h^2 > 1; relative
-/// tolerance 1e-8), the pressure by "ibm_pressure_" (CG + GAMG, relative tolerance 1e-6; projection.hpp).
-/// One PETSc log stage per stage.
+/// The viscous system is solved by a KSP with options prefix "<prefix>_velocity_" (GMRES + Jacobi, or GAMG when
+/// nu dt/h^2 > 1; relative tolerance 1e-8), the pressure by "<prefix>_pressure_" (CG + multigrid, relative tolerance
+/// 1e-6; projection.hpp). One PETSc log stage per stage, named "<prefix> predict", "<prefix> force", "<prefix> project".
 
 #include <petscksp.h>
 
-#include "clumpflow/ibm/direct_forcing.hpp"
+#include <string>
+#include <vector>
+
 #include "clumpflow/ibm/flow_boundaries.hpp"
+#include "clumpflow/ibm/momentum_source.hpp"
 #include "clumpflow/ibm/projection.hpp"
 
 namespace clumpflow::ibm {
@@ -27,12 +31,13 @@ struct StepStats {
   PetscInt pressure_iterations = 0;
   KSPConvergedReason velocity_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the viscous solve failed
   KSPConvergedReason pressure_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the Poisson solve failed
-  ForcingResult forcing;  ///< body force and torque (zero without a body)
 };
 
 class FractionalStep {
  public:
-  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step, const FlowBoundaries& boundaries = {});
+  /// `prefix` names the solver's PETSc options and log stages (see above), so two solvers can be set apart.
+  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step, const FlowBoundaries& boundaries = {},
+                 const std::string& prefix = "flow");
   ~FractionalStep();
   FractionalStep(const FractionalStep&) = delete;
   FractionalStep& operator=(const FractionalStep&) = delete;
@@ -41,13 +46,8 @@ class FractionalStep {
   [[nodiscard]] Vec velocity() const { return velocity_; }
   [[nodiscard]] Vec pressure() const { return pressure_; }
 
-  /// Adds a fixed body: multi-direct forcing on the predicted velocity before the projection.
-  void set_body(DirectForcing* forcing) { forcing_ = forcing; }
-  /// Adds a body force per unit mass `acceleration` (a face field, kept by the caller) to the prediction of every
-  /// step that starts at start <= t < end (wake_perturbation.hpp).
-  void set_temporary_body_force(Vec acceleration, double start, double end) {
-    body_force_ = acceleration, body_force_start_ = start, body_force_end_ = end;
-  }
+  /// Adds a momentum source (kept by the caller, alive while this steps); sources act in the order added.
+  void add_source(MomentumSource& source) { sources_.push_back(&source); }
 
   StepStats step();
   [[nodiscard]] double time() const { return time_; }
@@ -74,9 +74,7 @@ class FractionalStep {
   double dt_;
   double time_ = 0.0;
   bool first_step_ = true;
-  DirectForcing* forcing_ = nullptr;
-  Vec body_force_ = nullptr;
-  double body_force_start_ = 0.0, body_force_end_ = 0.0;
+  std::vector<MomentumSource*> sources_;
   Projection projection_;
   Mat helmholtz_ = nullptr;
   KSP velocity_ksp_ = nullptr;

@@ -5,15 +5,16 @@
 ///   sum over the six faces of A_f (p_nb - p_c) / delta_f = V_c f_c
 /// (A_f face area, delta_f centre-to-centre distance, or half a cell at a Dirichlet face), which
 /// is the product D G of the MAC divergence and gradient and is symmetric after the sign change.
-/// Solved by a PETSc KSP with prefix "ibm_pressure_": CG preconditioned by geometric multigrid on the cell hierarchy
-/// (cell_multigrid.hpp; GAMG with -ibm_pressure_multigrid algebraic), relative tolerance 1e-8 (the time stepper uses
-/// 1e-6, docs/ibm.md sec. solver choices) on the unpreconditioned residual; every choice overridable
-/// (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, -ibm_pressure_mg_levels_pc_type jacobi, ...).
+/// Solved by a PETSc KSP with an options prefix (the IB solver's "ibm_pressure_" below): CG preconditioned by geometric
+/// multigrid on the cell hierarchy (cell_multigrid.hpp; GAMG with -ibm_pressure_multigrid algebraic), relative tolerance
+/// 1e-8 (the time stepper uses 1e-6, docs/flow.md sec. solver choices) on the unpreconditioned residual; every choice
+/// overridable (-ibm_pressure_ksp_type, -ibm_pressure_pc_type hypre, -ibm_pressure_mg_levels_pc_type jacobi, ...).
 /// All-Neumann problems carry the constant null space (the mean of f is removed).
 #include <petscksp.h>
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "clumpflow/ibm/cell_multigrid.hpp"
@@ -25,9 +26,12 @@ namespace clumpflow::ibm {
 /// The preconditioner: PCMG on the cell grid hierarchy (cell_multigrid.hpp) or GAMG (aggregation threshold 0.02).
 enum class PressureMultigrid { geometric, algebraic };
 
-/// The choice of the option -ibm_pressure_multigrid geometric|algebraic (geometric when it is not given); another
+/// The choice of the option -<prefix>multigrid geometric|algebraic (geometric when it is not given); another
 /// value throws InputError naming the option, the value and the two it takes.
-[[nodiscard]] PressureMultigrid multigrid_choice();
+[[nodiscard]] PressureMultigrid multigrid_choice(const std::string& prefix);
+
+/// The options prefix of a Poisson solver that is not given one.
+inline const std::string kDefaultPressurePrefix = "flow_pressure_";
 
 struct PoissonSolveStats {
   PetscInt iterations = 0;
@@ -37,8 +41,9 @@ struct PoissonSolveStats {
 
 class PressurePoisson {
  public:
-  /// relative_tolerance: on the unpreconditioned residual relative to |b| (a -ibm_pressure_ksp_rtol option overrides it).
-  PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance = 1e-8);
+  /// relative_tolerance: on the unpreconditioned residual relative to |b| (a -<prefix>ksp_rtol option overrides it).
+  PressurePoisson(const StaggeredLayout& layout, const PressureBoundaries& boundaries, double relative_tolerance = 1e-8,
+                  const std::string& prefix = kDefaultPressurePrefix);
   ~PressurePoisson();
   PressurePoisson(const PressurePoisson&) = delete;
   PressurePoisson& operator=(const PressurePoisson&) = delete;

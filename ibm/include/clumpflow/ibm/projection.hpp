@@ -13,7 +13,8 @@ namespace clumpflow::ibm {
 
 class Projection {
  public:
-  explicit Projection(const StaggeredLayout& layout, double relative_tolerance = 1e-8);
+  /// prefix: the Poisson solver's PETSc options prefix (pressure_poisson.hpp).
+  explicit Projection(const StaggeredLayout& layout, double relative_tolerance = 1e-8, const std::string& prefix = kDefaultPressurePrefix);
   ~Projection();
   Projection(const Projection&) = delete;
   Projection& operator=(const Projection&) = delete;

@@ -1,18 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @brief The body force of a scene's `perturbation:` (ibm_scene.hpp) as a face field: the acceleration's d
-/// component on every interior d-face whose position lies in the box, zero elsewhere.
+/// component on every interior d-face whose position lies in the box, zero elsewhere. As a momentum source it adds
+/// dt f to the steps that start at start <= t < end.
 #include <petscvec.h>
 
 #include "clumpflow/ibm/ibm_scene.hpp"
+#include "clumpflow/ibm/momentum_source.hpp"
 #include "clumpflow/ibm/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
-class WakePerturbation {
+class WakePerturbation final : public MomentumSource {
  public:
   WakePerturbation(const StaggeredLayout& layout, const WakePerturbationSpec& spec);
-  ~WakePerturbation();
+  ~WakePerturbation() override;
   WakePerturbation(const WakePerturbation&) = delete;
   WakePerturbation& operator=(const WakePerturbation&) = delete;
 
@@ -22,6 +24,8 @@ class WakePerturbation {
   [[nodiscard]] double end() const { return end_; }  ///< it acts while start <= t < end
   /// Faces it acts on, over all ranks (0: the box holds no interior face of the grid).
   [[nodiscard]] long faces() const { return faces_; }
+
+  void add_to_rhs(Vec rhs, double dt, double time) override;
 
  private:
   Vec field_ = nullptr;
