@@ -8,7 +8,7 @@
 #include "clumpflow/ibm/ibm_run.hpp"
 #include "clumpflow/ibm/ibm_scene.hpp"
 #include "commands.hpp"
-#include "petsc_session.hpp"
+#include "clumpflow/core/petsc_session.hpp"
 
 namespace clumpflow::app {
 namespace {

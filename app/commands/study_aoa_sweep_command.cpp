@@ -5,9 +5,9 @@
 #include <memory>
 
 #include "clumpflow/core/scene_node.hpp"
-#include "clumpflow/ibm/aoa_sweep.hpp"
+#include "clumpflow/studies/aoa_sweep.hpp"
 #include "commands.hpp"
-#include "petsc_session.hpp"
+#include "clumpflow/core/petsc_session.hpp"
 
 namespace clumpflow::app {
 namespace {
@@ -19,7 +19,7 @@ struct AoaSweepOptions {
 };
 
 int run_aoa_sweep_command(const AoaSweepOptions& options, const std::vector<std::string>& extras) {
-  const auto sweep = ibm::read_aoa_sweep(SceneNode::load_file(options.study));
+  const auto sweep = studies::read_aoa_sweep(SceneNode::load_file(options.study));
   const PetscSession petsc(extras);
   ibm::IbmRunOptions run;
   const std::filesystem::path study(options.study);
@@ -28,7 +28,7 @@ int run_aoa_sweep_command(const AoaSweepOptions& options, const std::vector<std:
   run.command_line = "clumpflow study aoa-sweep " + options.study;
   for (const auto& word : extras) run.command_line += " " + word;
   run.progress = !options.quiet;
-  const auto progress = ibm::run_aoa_sweep(sweep, run);
+  const auto progress = studies::run_aoa_sweep(sweep, run);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   if (rank == 0) {

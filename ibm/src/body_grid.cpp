@@ -32,14 +32,14 @@ BodyGrid make_body_grid(const IbmScene& scene, const PlacedBody& body) {
                         fmt::format("[{}, {}] along {}", ends[ua][0], ends[ua][1], names[a]),
                         fmt::format("a domain enclosing the body and its uniform box [{:.3f}, {:.3f}] (d_V units)", begin, end));
     }
-    grid.axes[ua] = make_stretched_axis({ends[ua][0], ends[ua][1], begin, end, h, domain.stretch_ratio},
+    grid.axes[ua] = flow::make_stretched_axis({ends[ua][0], ends[ua][1], begin, end, h, domain.stretch_ratio},
                                         fmt::format("{}:domain ({})", scene.source.string(), names[a]));
   }
   grid.body_in_uniform_cells = true;
   grid.cell_count = 1;
   for (int a = 0; a < 3; ++a) {
     const auto ua = static_cast<std::size_t>(a);
-    grid.body_in_uniform_cells = grid.body_in_uniform_cells && is_uniform_over(grid.axes[ua], body.extent_low[a], body.extent_high[a]);
+    grid.body_in_uniform_cells = grid.body_in_uniform_cells && flow::is_uniform_over(grid.axes[ua], body.extent_low[a], body.extent_high[a]);
     grid.cell_count *= grid.axes[ua].cell_count();
   }
   grid.blockage_ratio = body.projected_area / ((ends[1][1] - ends[1][0]) * (ends[2][1] - ends[2][0]));

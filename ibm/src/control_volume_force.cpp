@@ -5,22 +5,19 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "clumpflow/ibm/petsc_check.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
 namespace {
 
-using Index = std::array<PetscInt, 3>;
+using Index = flow::Index3;
 
-Index shifted(Index index, int axis, PetscInt by) {
-  index[static_cast<std::size_t>(axis)] += by;
-  return index;
-}
 
 }  // namespace
 
-ControlVolumeForce::ControlVolumeForce(const StaggeredLayout& layout, const Eigen::Vector3d& low, const Eigen::Vector3d& high,
+ControlVolumeForce::ControlVolumeForce(const flow::StaggeredLayout& layout, const Eigen::Vector3d& low, const Eigen::Vector3d& high,
                                        double kinematic_viscosity)
     : layout_(layout), viscosity_(kinematic_viscosity), h_(layout.axis(0).uniform_spacing) {
   for (int a = 0; a < 3; ++a) {
@@ -52,8 +49,8 @@ Eigen::Vector3d ControlVolumeForce::volume_momentum(const PetscScalar* const* co
 }
 
 Eigen::Vector3d ControlVolumeForce::force(Vec velocity, Vec pressure, double dt) {
-  const StagArrayRead velocity_array(layout_.face_dm(), velocity);
-  const StagArrayRead pressure_array(layout_.cell_dm(), pressure);
+  const flow::StagArrayRead velocity_array(layout_.face_dm(), velocity);
+  const flow::StagArrayRead pressure_array(layout_.cell_dm(), pressure);
   const auto u = velocity_array.get();
   const auto p = pressure_array.get();
   auto U = [&](int d, const Index& at) { return u[at[2]][at[1]][at[0]][layout_.face_slot(d)]; };
@@ -76,20 +73,20 @@ Eigen::Vector3d ControlVolumeForce::force(Vec velocity, Vec pressure, double dt)
           Index face{};
           face[ua] = faces_[ua][std::size_t(side)], face[ub] = ib, face[uc] = ic;
           if (!owns(face)) continue;  // the patch belongs to the owner of the cell on its high side
-          const Index below = shifted(face, a, -1);
+          const Index below = flow::shifted(face, a, -1);
           Eigen::Vector3d velocity_at{};
           velocity_at[a] = U(a, face);
           for (const int m : {b, c}) {  // tangential: mean of the four faces around the patch centre
-            velocity_at[m] = 0.25 * (U(m, below) + U(m, shifted(below, m, 1)) + U(m, face) + U(m, shifted(face, m, 1)));
+            velocity_at[m] = 0.25 * (U(m, below) + U(m, flow::shifted(below, m, 1)) + U(m, face) + U(m, flow::shifted(face, m, 1)));
           }
           const double pressure_at = 0.5 * (P(below) + P(face));
           Eigen::Vector3d stress{};  // tau_{m a}
-          stress[a] = 2.0 * viscosity_ * (U(a, shifted(face, a, 1)) - U(a, below)) / (2.0 * h_);
+          stress[a] = 2.0 * viscosity_ * (U(a, flow::shifted(face, a, 1)) - U(a, below)) / (2.0 * h_);
           for (const int m : {b, c}) {
-            const double centre_here = 0.5 * (U(m, face) + U(m, shifted(face, m, 1)));
-            const double centre_below = 0.5 * (U(m, below) + U(m, shifted(below, m, 1)));
+            const double centre_here = 0.5 * (U(m, face) + U(m, flow::shifted(face, m, 1)));
+            const double centre_below = 0.5 * (U(m, below) + U(m, flow::shifted(below, m, 1)));
             const double dum_da = (centre_here - centre_below) / h_;
-            const double dua_dm = (U(a, shifted(face, m, 1)) - U(a, shifted(face, m, -1))) / (2.0 * h_);
+            const double dua_dm = (U(a, flow::shifted(face, m, 1)) - U(a, flow::shifted(face, m, -1))) / (2.0 * h_);
             stress[m] = viscosity_ * (dum_da + dua_dm);
           }
           Eigen::Vector3d contribution = -s * velocity_at * velocity_at[a] + s * stress;  // -u (u.n) + tau.n

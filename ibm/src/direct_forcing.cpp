@@ -6,11 +6,11 @@
 #include <stdexcept>
 #include <utility>
 
-#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/core/petsc_check.hpp"
 
 namespace clumpflow::ibm {
 
-DirectForcing::DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
+DirectForcing::DirectForcing(const flow::StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
                              const Eigen::Vector3d& torque_origin)
     : layout_(layout), transfer_(layout, markers), iterations_(iterations), torque_origin_(torque_origin),
       carried_(transfer_.local_markers().size(), Eigen::Vector3d::Zero()) {}

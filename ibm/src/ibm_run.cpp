@@ -19,16 +19,16 @@
 #include "clumpflow/ibm/body_grid.hpp"
 #include "clumpflow/ibm/coefficient_monitors.hpp"
 #include "clumpflow/ibm/control_volume_force.hpp"
-#include "clumpflow/ibm/face_loops.hpp"
-#include "clumpflow/ibm/field_output.hpp"
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/flow/field_output.hpp"
 #include "clumpflow/ibm/force_history.hpp"
-#include "clumpflow/ibm/fractional_step.hpp"
-#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/flow/fractional_step.hpp"
+#include "clumpflow/core/petsc_check.hpp"
 #include "clumpflow/ibm/run_checkpoint.hpp"
-#include "clumpflow/ibm/run_guards.hpp"
+#include "clumpflow/flow/run_guards.hpp"
 #include "clumpflow/ibm/run_resume.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
-#include "clumpflow/ibm/time_step.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
+#include "clumpflow/flow/time_step.hpp"
 #include "clumpflow/ibm/wake_perturbation.hpp"
 
 namespace clumpflow::ibm {
@@ -106,11 +106,11 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     throw_input_error(scene.source.string(), "domain.margin", fmt::format("{}", scene.domain.margin), "a uniform box that covers the body");
   }
   const bool periodic = scene.domain.periodic_lateral;
-  const StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes, {false, periodic, periodic});
+  const flow::StaggeredLayout layout(PETSC_COMM_WORLD, grid.axes, {false, periodic, periodic});
   const double nu = 1.0 / scene.reynolds, speed = 1.0;
-  const TimeStep time_step = choose_time_step(scene.cfl, scene.viscous_number_max, grid.spacing, speed, nu);
+  const flow::TimeStep time_step = flow::choose_time_step(scene.cfl, scene.viscous_number_max, grid.spacing, speed, nu);
   const double dt = time_step.dt;
-  FractionalStep solver(layout, nu, dt, FlowBoundaries::stream(speed, periodic), "ibm");
+  flow::FractionalStep solver(layout, nu, dt, flow::FlowBoundaries::stream(speed, periodic), "ibm");
   DirectForcing forcing(layout, body.markers, scene.forcing_iterations, Eigen::Vector3d::Zero());
   solver.add_source(forcing);
   // a scene's wake perturbation acts for its duration; the end criterion samples only the flow after it
@@ -150,8 +150,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     restore_run_state(checkpoint_path, solver, forcing, body.markers.size());
     (void)control_volume.force(solver.velocity(), solver.pressure(), dt);  // primes its momentum of the last step
   } else {
-    const StagArrayWrite u(layout.face_dm(), solver.velocity());
-    for_each_owned_face(layout, 0, [&](const Index3& f) { u.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] = speed; });
+    const flow::StagArrayWrite u(layout.face_dm(), solver.velocity());
+    flow::for_each_owned_face(layout, 0, [&](const flow::Index3& f) { u.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] = speed; });
   }
 
   const double dynamic_pressure_area = 0.5 * speed * speed * std::numbers::pi / 4.0;  // (1/2) U^2 pi d_V^2 / 4, d_V = 1
@@ -187,7 +187,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   try {
     while (steps < max_steps) {
       const double start = MPI_Wtime();
-      const StepStats stats = solver.step();
+      const flow::StepStats stats = solver.step();
       ++steps;
       const double seconds = MPI_Wtime() - start;
       step_seconds.push_back(seconds);
@@ -200,21 +200,21 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
 
       PetscReal largest_speed = 0.0;
       CLUMPFLOW_PETSC(VecNorm(solver.velocity(), NORM_INFINITY, &largest_speed));
-      if (const auto where = locate_non_finite_velocity(layout, solver.velocity(), largest_speed)) {
-        throw RunDiverged(fmt::format("non-finite velocity at step {} (t = {:.4f}): {}", steps, solver.time(), *where));
+      if (const auto where = flow::locate_non_finite_velocity(layout, solver.velocity(), largest_speed)) {
+        throw flow::RunDiverged(fmt::format("non-finite velocity at step {} (t = {:.4f}): {}", steps, solver.time(), *where));
       }
       if (!std::isfinite(cf.norm()) || !std::isfinite(ct.norm())) {
-        throw RunDiverged(fmt::format("non-finite body force at step {} (t = {:.4f})", steps, solver.time()));
+        throw flow::RunDiverged(fmt::format("non-finite body force at step {} (t = {:.4f})", steps, solver.time()));
       }
       if (stats.pressure_reason < 0) {
-        throw RunDiverged(fmt::format("pressure Poisson solve failed at step {} (KSP reason {})", steps, int(stats.pressure_reason)));
+        throw flow::RunDiverged(fmt::format("pressure Poisson solve failed at step {} (KSP reason {})", steps, int(stats.pressure_reason)));
       }
       if (stats.velocity_reason < 0) {
-        throw RunDiverged(fmt::format("viscous solve failed at step {} (KSP reason {})", steps, int(stats.velocity_reason)));
+        throw flow::RunDiverged(fmt::format("viscous solve failed at step {} (KSP reason {})", steps, int(stats.velocity_reason)));
       }
-      if (const double cfl = cfl_bound(layout, largest_speed, dt); cfl > kCflLimit) {
-        throw RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}), fastest face velocity {}: lower time.cfl", cfl,
-                                      kCflLimit, steps, solver.time(), locate_fastest_velocity(layout, solver.velocity())));
+      if (const double cfl = flow::cfl_bound(layout, largest_speed, dt); cfl > kCflLimit) {
+        throw flow::RunDiverged(fmt::format("CFL number {:.3g} above {} at step {} (t = {:.4f}), fastest face velocity {}: lower time.cfl", cfl,
+                                      kCflLimit, steps, solver.time(), flow::locate_fastest_velocity(layout, solver.velocity())));
       }
       if (steps % scene.force_interval == 0) {
         history.write({steps, solver.time(), cf, ct, last_control_volume, forcing.last().max_marker_slip, stats.pressure_iterations, stats.velocity_iterations, seconds});
@@ -241,7 +241,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                      solver.time(), cf.x(), per_step, double(pressure_iterations) / double(steps), per_step * double(max_steps - steps));
       }
     }
-  } catch (const RunDiverged& error) {
+  } catch (const flow::RunDiverged& error) {
     status = RunStatus::diverged;
     message = error.what();
   }
@@ -249,7 +249,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   if (status == RunStatus::converged) message = fmt::format("c_D converged to relative {} at t = {:.3f}", scene.end.tolerance, solver.time());
   if (status == RunStatus::max_time_reached) message = fmt::format("max_time {} reached before convergence", scene.end.max_time);
   if (scene.write_fields && status != RunStatus::diverged) {
-    write_cell_fields(layout, solver.velocity(), solver.pressure(), options.output_directory, "fields", solver.time());
+    flow::write_cell_fields(layout, solver.velocity(), solver.pressure(), options.output_directory, "fields", solver.time());
   }
 
   // --- summary ---
@@ -292,7 +292,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
                 {"body_in_uniform_cells", grid.body_in_uniform_cells},
                 {"blockage_ratio", grid.blockage_ratio}}},
       {"time_step", {{"dt", dt}, {"cfl_free_stream", time_step.cfl}, {"viscous_number", time_step.viscous_number},
-                     {"limited_by", limit_name(time_step)}}},
+                     {"limited_by", flow::limit_name(time_step)}}},
       {"results", results},
       {"run", {{"ranks", ranks},
                {"resumed_from_step", resumed ? Json(resumed->steps) : Json(nullptr)},

@@ -5,21 +5,21 @@
 #include <stdexcept>
 
 #include "clumpflow/ibm/delta_kernel.hpp"
-#include "clumpflow/ibm/petsc_check.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
 namespace {
 
 /// Cell of `axis` containing x.
-PetscInt containing_cell(const StretchedAxis& axis, double x) {
+PetscInt containing_cell(const flow::StretchedAxis& axis, double x) {
   const auto it = std::upper_bound(axis.faces.begin(), axis.faces.end(), x);
   return static_cast<PetscInt>(std::distance(axis.faces.begin(), it)) - 1;
 }
 
 }  // namespace
 
-MarkerTransfer::MarkerTransfer(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers) : layout_(layout) {
+MarkerTransfer::MarkerTransfer(const flow::StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers) : layout_(layout) {
   h_ = layout_.axis(0).uniform_spacing;
   for (int a = 1; a < 3; ++a) {
     if (std::abs(layout_.axis(a).uniform_spacing - h_) > 1e-9 * h_) throw std::invalid_argument("the uniform box must have one spacing h on all axes");
@@ -73,7 +73,7 @@ void MarkerTransfer::for_each_support_face(int d, const Eigen::Vector3d& positio
 
 void MarkerTransfer::interpolate(Vec faces, std::vector<Eigen::Vector3d>& velocities) const {
   velocities.assign(markers_.size(), Eigen::Vector3d::Zero());
-  const StagArrayRead array(layout_.face_dm(), faces);
+  const flow::StagArrayRead array(layout_.face_dm(), faces);
   const auto u = array.get();
   for (std::size_t l = 0; l < markers_.size(); ++l) {
     for (int d = 0; d < 3; ++d) {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "clumpflow/ibm/petsc_check.hpp"
+#include "clumpflow/core/petsc_check.hpp"
 
 namespace clumpflow::ibm {
 namespace {
@@ -85,7 +85,7 @@ void load_named(Vec v, const char* name, PetscViewer viewer) {
   CLUMPFLOW_PETSC(VecLoad(v, viewer));
 }
 
-MPI_Comm comm_of(const FractionalStep& solver) { return PetscObjectComm(reinterpret_cast<PetscObject>(solver.velocity())); }
+MPI_Comm comm_of(const flow::FractionalStep& solver) { return PetscObjectComm(reinterpret_cast<PetscObject>(solver.velocity())); }
 
 PetscViewer open_for_reading(MPI_Comm comm, const std::filesystem::path& path) {
   PetscViewer viewer = nullptr;
@@ -100,7 +100,7 @@ PetscViewer open_for_reading(MPI_Comm comm, const std::filesystem::path& path) {
 
 }  // namespace
 
-void write_run_checkpoint(const std::filesystem::path& path, const FractionalStep& solver, const DirectForcing& forcing,
+void write_run_checkpoint(const std::filesystem::path& path, const flow::FractionalStep& solver, const DirectForcing& forcing,
                           std::size_t marker_count, const RunCounters& counters) {
   MPI_Comm comm = comm_of(solver);
   // carried forces in global marker order: each marker belongs to one rank, so a sum over ranks is exact
@@ -162,7 +162,7 @@ RunCounters read_run_counters(const std::filesystem::path& path) {
   return counters;
 }
 
-void restore_run_state(const std::filesystem::path& path, FractionalStep& solver, DirectForcing& forcing, std::size_t marker_count) {
+void restore_run_state(const std::filesystem::path& path, flow::FractionalStep& solver, DirectForcing& forcing, std::size_t marker_count) {
   MPI_Comm comm = comm_of(solver);
   PetscViewer viewer = open_for_reading(comm, path);
   load_named(solver.velocity(), "velocity", viewer);

@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "clumpflow/ibm/wake_perturbation.hpp"
 
-#include "clumpflow/ibm/face_loops.hpp"
-#include "clumpflow/ibm/petsc_check.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
 
-WakePerturbation::WakePerturbation(const StaggeredLayout& layout, const WakePerturbationSpec& spec)
+WakePerturbation::WakePerturbation(const flow::StaggeredLayout& layout, const WakePerturbationSpec& spec)
     : start_(spec.start), end_(spec.start + spec.duration) {
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout.face_dm(), &field_));
   CLUMPFLOW_PETSC(VecZeroEntries(field_));
-  const StagArrayWrite array(layout.face_dm(), field_);
+  const flow::StagArrayWrite array(layout.face_dm(), field_);
   for (int d = 0; d < 3; ++d) {
     const double value = spec.acceleration[d];
     if (value == 0.0) continue;
-    for_each_owned_face(layout, d, [&](const Index3& f) {
-      if (is_boundary_face(layout, d, f)) return;  // boundary faces keep their boundary values
+    flow::for_each_owned_face(layout, d, [&](const flow::Index3& f) {
+      if (flow::is_boundary_face(layout, d, f)) return;  // boundary faces keep their boundary values
       for (int a = 0; a < 3; ++a) {
         const PetscInt i = f[static_cast<std::size_t>(a)];
         const double x = a == d ? layout.face_position(a, i) : layout.centre(a, i);  // where the d-face sits

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "../unit/ibm/cell_multigrid_checks.hpp"
-#include "../unit/ibm/poisson_test_problems.hpp"
-#include "clumpflow/ibm/projection.hpp"
+#include "../unit/flow/cell_multigrid_checks.hpp"
+#include "../unit/flow/poisson_test_problems.hpp"
+#include "clumpflow/flow/projection.hpp"
 #include "../unit/ibm/marker_test_support.hpp"
 
 using namespace clumpflow;
@@ -20,10 +20,10 @@ TEST(IbmRanks, PoissonSolutionIndependentOfRankCount) {
   ASSERT_GE(size, 2) << "run this executable with mpiexec -n 2";
   PetscOptionsSetValue(nullptr, "-flow_pressure_ksp_rtol", "1e-12");  // compare to well below the discretisation error
   const auto axis = test::unit_axis(1.0 / 20, 0.3, 0.7, 1.1);
-  const auto parallel = test::solve_manufactured(PETSC_COMM_WORLD, {axis, axis, axis}, ibm::PressureBoundaries{}, test::cosine_solution);
+  const auto parallel = test::solve_manufactured(PETSC_COMM_WORLD, {axis, axis, axis}, flow::PressureBoundaries{}, test::cosine_solution);
   double serial_error = 0.0;
   if (rank == 0) {
-    serial_error = test::solve_manufactured(PETSC_COMM_SELF, {axis, axis, axis}, ibm::PressureBoundaries{}, test::cosine_solution).max_error;
+    serial_error = test::solve_manufactured(PETSC_COMM_SELF, {axis, axis, axis}, flow::PressureBoundaries{}, test::cosine_solution).max_error;
   }
   MPI_Bcast(&serial_error, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
   if (rank == 0) std::printf("max error: %d ranks %.12e, 1 rank %.12e\n", size, parallel.max_error, serial_error);
@@ -35,10 +35,10 @@ TEST(IbmRanks, PoissonSolutionIndependentOfRankCount) {
 // counts (21 x 13 x 11) put the rank boundary at an odd fine index on some axis, so a rank's first cells have their
 // parent on the other rank. The numbering must still match the cell DM's and P reproduce linear fields.
 TEST(IbmRanks, CellMultigridNumbersAndInterpolatesAcrossRanks) {
-  const std::array<ibm::StretchedAxis, 3> axes = {ibm::make_stretched_axis({0.0, 1.0, 0.3, 0.7, 1.0 / 30, 1.1}, "test"), test::unit_axis(1.0 / 13),
+  const std::array<flow::StretchedAxis, 3> axes = {flow::make_stretched_axis({0.0, 1.0, 0.3, 0.7, 1.0 / 30, 1.1}, "test"), test::unit_axis(1.0 / 13),
                                                   test::unit_axis(1.0 / 11)};
-  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, axes);
-  const ibm::CellMultigrid hierarchy(layout, ibm::PressureBoundaries{}, 50);
+  const flow::StaggeredLayout layout(PETSC_COMM_WORLD, axes);
+  const flow::CellMultigrid hierarchy(layout, flow::PressureBoundaries{}, 50);
   EXPECT_EQ(test::numbering_mismatches(layout, hierarchy), 0);
   for (std::size_t l = 0; l + 1 < hierarchy.levels(); ++l) {
     PetscInt compared = 0;
@@ -49,8 +49,8 @@ TEST(IbmRanks, CellMultigridNumbersAndInterpolatesAcrossRanks) {
 
 TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
   const auto axis = test::unit_axis(1.0 / 16, 0.25, 0.75, 1.1);
-  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, {axis, axis, axis});
-  ibm::Projection projection(layout);
+  const flow::StaggeredLayout layout(PETSC_COMM_WORLD, {axis, axis, axis});
+  flow::Projection projection(layout);
   Vec u = nullptr, phi = nullptr, div = nullptr;
   DMCreateGlobalVector(layout.face_dm(), &u);
   DMCreateGlobalVector(layout.cell_dm(), &phi);
@@ -59,7 +59,7 @@ TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
   PetscRandomCreate(PETSC_COMM_WORLD, &random);
   VecSetRandom(u, random);
   {  // zero normal velocity on the domain boundary keeps the Neumann problem compatible
-    const ibm::StagArrayWrite a(layout.face_dm(), u);
+    const flow::StagArrayWrite a(layout.face_dm(), u);
     const auto& o = layout.owned();
     for (int d = 0; d < 3; ++d)
       for (PetscInt k = o.begin[2]; k < o.begin[2] + o.count[2] + (d == 2 ? o.extra[2] : 0); ++k)
@@ -84,7 +84,7 @@ TEST(IbmRanks, ProjectionIsDivergenceFreeAcrossRanks) {
 
 // Markers near the rank boundary spread into ghost faces: the totals must not depend on the decomposition.
 TEST(IbmRanks, MarkerSpreadingConservesForceAcrossRanks) {
-  const ibm::StaggeredLayout layout(PETSC_COMM_WORLD, test::body_box());
+  const flow::StaggeredLayout layout(PETSC_COMM_WORLD, test::body_box());
   const ibm::MarkerTransfer transfer(layout, test::sphere_markers(layout));
   std::size_t local = transfer.local_markers().size(), total_markers = 0;
   MPI_Allreduce(&local, &total_markers, 1, MPI_UNSIGNED_LONG, MPI_SUM, PETSC_COMM_WORLD);

@@ -8,6 +8,7 @@ add_subdirectory(dem_scene)
 add_subdirectory(dem_run)
 # The PETSc solvers are left out of the sanitizer build (OpenMPI's own allocations trip LeakSanitizer).
 if(NOT CLUMPFLOW_UNIT_TESTS_ONLY)
+  add_subdirectory(flow)
   add_subdirectory(ibm)
 endif()
 # The studies' extrapolation helpers (Python, no build needed).

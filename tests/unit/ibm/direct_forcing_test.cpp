@@ -11,7 +11,7 @@ using namespace clumpflow;
 
 namespace {
 ibm::ForcingResult force_uniform_stream(int iterations, double& momentum_change) {
-  const ibm::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
+  const flow::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
   ibm::DirectForcing forcing(layout, test::sphere_markers(layout), iterations, Eigen::Vector3d::Zero());
   Vec u = nullptr;
   DMCreateGlobalVector(layout.face_dm(), &u);

@@ -8,28 +8,28 @@
 #include <utility>
 
 #include "clumpflow/geometry/surface_markers.hpp"
-#include "clumpflow/ibm/face_loops.hpp"
+#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/ibm/marker_transfer.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::test {
 
-inline std::array<ibm::StretchedAxis, 3> body_box() {
-  const auto axis = ibm::make_stretched_axis({-3.0, 3.0, -1.0, 1.0, 1.0 / 16, 1.1}, "x");
+inline std::array<flow::StretchedAxis, 3> body_box() {
+  const auto axis = flow::make_stretched_axis({-3.0, 3.0, -1.0, 1.0, 1.0 / 16, 1.1}, "x");
   return {axis, axis, axis};
 }
 
-inline std::vector<geometry::SurfaceMarker> sphere_markers(const ibm::StaggeredLayout& layout) {
+inline std::vector<geometry::SurfaceMarker> sphere_markers(const flow::StaggeredLayout& layout) {
   geometry::Clump sphere;
   sphere.spheres = {{Eigen::Vector3d(0.01, -0.02, 0.03), 0.5}};
   return geometry::exposed_surface_markers(sphere, layout.axis(0).uniform_spacing, 0.3 * layout.axis(0).uniform_spacing);
 }
 
 template <class Value>
-void set_face_field(const ibm::StaggeredLayout& layout, Vec faces, Value&& value) {
-  const ibm::StagArrayWrite a(layout.face_dm(), faces);
+void set_face_field(const flow::StaggeredLayout& layout, Vec faces, Value&& value) {
+  const flow::StagArrayWrite a(layout.face_dm(), faces);
   for (int d = 0; d < 3; ++d)
-    ibm::for_each_owned_face(layout, d, [&](const ibm::Index3& f) {
+    flow::for_each_owned_face(layout, d, [&](const flow::Index3& f) {
       std::array<double, 3> x{};
       for (int b = 0; b < 3; ++b) {
         const auto m = std::size_t(f[std::size_t(b)]);
@@ -44,7 +44,7 @@ struct Pair {
 };
 
 /// Total spread force (x component) and the adjointness pair, summed over all ranks of `comm`.
-inline std::pair<Pair, Pair> spread_checks(const ibm::StaggeredLayout& layout, const ibm::MarkerTransfer& transfer, MPI_Comm comm) {
+inline std::pair<Pair, Pair> spread_checks(const flow::StaggeredLayout& layout, const ibm::MarkerTransfer& transfer, MPI_Comm comm) {
   const double h = transfer.spacing();
   const auto& markers = transfer.local_markers();
   std::vector<Eigen::Vector3d> forces(markers.size());
@@ -61,8 +61,8 @@ inline std::pair<Pair, Pair> spread_checks(const ibm::StaggeredLayout& layout, c
   VecZeroEntries(spread);
   transfer.spread(forces, spread);
   {  // sum of the x-face entries only
-    const ibm::StagArrayRead a(layout.face_dm(), spread);
-    ibm::for_each_owned_face(layout, 0, [&](const ibm::Index3& f) { total.grid += a.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] * h * h * h; });
+    const flow::StagArrayRead a(layout.face_dm(), spread);
+    flow::for_each_owned_face(layout, 0, [&](const flow::Index3& f) { total.grid += a.get()[f[2]][f[1]][f[0]][layout.face_slot(0)] * h * h * h; });
   }
   set_face_field(layout, u, [](int d, const std::array<double, 3>& x) { return std::sin(2 * x[0] + d) * std::cos(x[1] - x[2]); });
   PetscScalar dot = 0.0;

@@ -7,8 +7,8 @@
 #include <random>
 
 #include "clumpflow/ibm/delta_kernel.hpp"
-#include "clumpflow/ibm/face_loops.hpp"
-#include "clumpflow/ibm/stag_arrays.hpp"
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
 #include "marker_test_support.hpp"
 
 using namespace clumpflow;
@@ -28,7 +28,7 @@ TEST(DeltaKernel, PartitionOfUnityAndZeroFirstMoment) {
 }
 
 TEST(MarkerTransfer, InterpolationReproducesLinearFields) {
-  const ibm::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
+  const flow::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
   const ibm::MarkerTransfer transfer(layout, test::sphere_markers(layout));
   Vec u = nullptr;
   DMCreateGlobalVector(layout.face_dm(), &u);
@@ -47,7 +47,7 @@ TEST(MarkerTransfer, InterpolationReproducesLinearFields) {
 // Spreading conserves the total force (partition of unity), and is the adjoint of interpolation:
 // sum_f (S F)_f u_f h^3 = sum_l F_l . (I u)_l dV_l.
 TEST(MarkerTransfer, SpreadingConservesForceAndIsAdjointToInterpolation) {
-  const ibm::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
+  const flow::StaggeredLayout layout(PETSC_COMM_SELF, test::body_box());
   const ibm::MarkerTransfer transfer(layout, test::sphere_markers(layout));
   const auto [total, adjoint] = test::spread_checks(layout, transfer, PETSC_COMM_SELF);
   EXPECT_NEAR(total.grid, total.markers, 1e-12 * std::abs(total.markers));

@@ -8,12 +8,12 @@
 
 #include "clumpflow/ibm/ibm_scene.hpp"
 #include "clumpflow/ibm/placed_body.hpp"
-#include "clumpflow/ibm/stretched_grid.hpp"
+#include "clumpflow/flow/stretched_grid.hpp"
 
 namespace clumpflow::ibm {
 
 struct BodyGrid {
-  std::array<StretchedAxis, 3> axes;
+  std::array<flow::StretchedAxis, 3> axes;
   double spacing = 0.0;            ///< h, d_V
   double margin = 0.0;             ///< uniform cells beyond the body's extent, d_V (>= 4 h)
   bool body_in_uniform_cells = false;  ///< every cell under the body's bounding box is uniform

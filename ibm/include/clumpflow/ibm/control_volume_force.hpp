@@ -12,7 +12,7 @@
 
 #include <array>
 
-#include "clumpflow/ibm/staggered_layout.hpp"
+#include "clumpflow/flow/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
@@ -20,7 +20,7 @@ class ControlVolumeForce {
  public:
   /// Box [low, high] (snapped outward to faces); throws std::invalid_argument unless it lies in the uniform
   /// region with two cells to spare on every side.
-  ControlVolumeForce(const StaggeredLayout& layout, const Eigen::Vector3d& low, const Eigen::Vector3d& high, double kinematic_viscosity);
+  ControlVolumeForce(const flow::StaggeredLayout& layout, const Eigen::Vector3d& low, const Eigen::Vector3d& high, double kinematic_viscosity);
 
   /// Force on the body from the state after a step of length dt; the first call has no previous momentum and
   /// leaves out the time-derivative term (collective).
@@ -31,7 +31,7 @@ class ControlVolumeForce {
  private:
   [[nodiscard]] Eigen::Vector3d volume_momentum(const PetscScalar* const* const* const* u) const;
 
-  const StaggeredLayout& layout_;
+  const flow::StaggeredLayout& layout_;
   double viscosity_;
   double h_;
   std::array<std::array<PetscInt, 2>, 3> faces_{};  ///< [axis][low, high] face indices of the box

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "clumpflow/ibm/marker_transfer.hpp"
-#include "clumpflow/ibm/momentum_source.hpp"
+#include "clumpflow/flow/momentum_source.hpp"
 
 namespace clumpflow::ibm {
 
@@ -27,9 +27,9 @@ struct ForcingResult {
 };
 
 /// As a momentum source: add_to_rhs spreads the carried force, correct_prediction applies the forcing (`last()`).
-class DirectForcing final : public MomentumSource {
+class DirectForcing final : public flow::MomentumSource {
  public:
-  DirectForcing(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
+  DirectForcing(const flow::StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& markers, int iterations,
                 const Eigen::Vector3d& torque_origin);
 
   /// rhs += dt S(F_carried): the last step's marker forces, for the viscous solve of this step.
@@ -50,7 +50,7 @@ class DirectForcing final : public MomentumSource {
   void restore_carried(std::vector<Eigen::Vector3d> carried);
 
  private:
-  const StaggeredLayout& layout_;
+  const flow::StaggeredLayout& layout_;
   MarkerTransfer transfer_;
   int iterations_;
   Eigen::Vector3d torque_origin_;

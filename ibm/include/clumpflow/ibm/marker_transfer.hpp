@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "clumpflow/geometry/surface_markers.hpp"
-#include "clumpflow/ibm/staggered_layout.hpp"
+#include "clumpflow/flow/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
@@ -21,7 +21,7 @@ class MarkerTransfer {
  public:
   /// Keeps the markers of `all_markers` that lie in this rank's owned cells. Throws std::invalid_argument
   /// if a marker is outside the uniform region (two cells of margin).
-  MarkerTransfer(const StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers);
+  MarkerTransfer(const flow::StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers);
 
   [[nodiscard]] const std::vector<geometry::SurfaceMarker>& local_markers() const { return markers_; }
   /// Index in `all_markers` of each local marker.
@@ -39,7 +39,7 @@ class MarkerTransfer {
   template <class Body>
   void for_each_support_face(int d, const Eigen::Vector3d& position, Body&& body) const;
 
-  const StaggeredLayout& layout_;
+  const flow::StaggeredLayout& layout_;
   double h_ = 0.0;
   std::vector<geometry::SurfaceMarker> markers_;
   std::vector<std::size_t> global_indices_;

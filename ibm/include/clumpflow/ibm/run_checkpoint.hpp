@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "clumpflow/ibm/direct_forcing.hpp"
-#include "clumpflow/ibm/fractional_step.hpp"
+#include "clumpflow/flow/fractional_step.hpp"
 
 namespace clumpflow::ibm {
 
@@ -33,13 +33,13 @@ struct RunCounters {
 };
 
 /// Writes `path` (collective). Throws std::runtime_error if the file cannot be written.
-void write_run_checkpoint(const std::filesystem::path& path, const FractionalStep& solver, const DirectForcing& forcing,
+void write_run_checkpoint(const std::filesystem::path& path, const flow::FractionalStep& solver, const DirectForcing& forcing,
                           std::size_t marker_count, const RunCounters& counters);
 
 /// The counters and scene echo of `path` (collective), without touching a solver.
 [[nodiscard]] RunCounters read_run_counters(const std::filesystem::path& path);
 
 /// Restores the flow state and carried marker forces of `path` into `solver` and `forcing` (collective).
-void restore_run_state(const std::filesystem::path& path, FractionalStep& solver, DirectForcing& forcing, std::size_t marker_count);
+void restore_run_state(const std::filesystem::path& path, flow::FractionalStep& solver, DirectForcing& forcing, std::size_t marker_count);
 
 }  // namespace clumpflow::ibm

@@ -6,14 +6,14 @@
 #include <petscvec.h>
 
 #include "clumpflow/ibm/ibm_scene.hpp"
-#include "clumpflow/ibm/momentum_source.hpp"
-#include "clumpflow/ibm/staggered_layout.hpp"
+#include "clumpflow/flow/momentum_source.hpp"
+#include "clumpflow/flow/staggered_layout.hpp"
 
 namespace clumpflow::ibm {
 
-class WakePerturbation final : public MomentumSource {
+class WakePerturbation final : public flow::MomentumSource {
  public:
-  WakePerturbation(const StaggeredLayout& layout, const WakePerturbationSpec& spec);
+  WakePerturbation(const flow::StaggeredLayout& layout, const WakePerturbationSpec& spec);
   ~WakePerturbation() override;
   WakePerturbation(const WakePerturbation&) = delete;
   WakePerturbation& operator=(const WakePerturbation&) = delete;

@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// @brief Incompressible Navier-Stokes time step on the MAC grid, per unit density:
+///   predict  (I - dt nu/2 L) u* = u^n + dt [ -(3/2 N^n - 1/2 N^(n-1)) + nu/2 L u^n - G p^n ]
+///            (Crank-Nicolson viscous, Adams-Bashforth 2 convection; Euler convection on the first step)
+///   sources  every momentum source adds dt f to the right-hand side above and may then correct u*
+///            (momentum_source.hpp)
+///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
+///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
+///            van Kan 1986)
+/// Boundary faces take their new values before the solve (inflow U, walls 0, outflow by the first-order
+/// upwind convective update u_b -= U dt (u_b - u_b-1)/dx); the outflow is then shifted uniformly so the
+/// box's net flux is zero, which the all-Neumann projection needs.
+/// The viscous system is solved by a KSP with options prefix "<prefix>_velocity_" (GMRES + Jacobi, or GAMG when
+/// nu dt/h^2 > 1; relative tolerance 1e-8), the pressure by "<prefix>_pressure_" (CG + multigrid, relative tolerance
+/// 1e-6; projection.hpp). One PETSc log stage per stage, named "<prefix> predict", "<prefix> force", "<prefix> project".
+
+#include <petscksp.h>
+
+#include <string>
+#include <vector>
+
+#include "clumpflow/flow/flow_boundaries.hpp"
+#include "clumpflow/flow/momentum_source.hpp"
+#include "clumpflow/flow/projection.hpp"
+
+namespace clumpflow::flow {
+
+struct StepStats {
+  PetscInt velocity_iterations = 0;
+  PetscInt pressure_iterations = 0;
+  KSPConvergedReason velocity_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the viscous solve failed
+  KSPConvergedReason pressure_reason = KSP_CONVERGED_ITERATING;  ///< < 0: the Poisson solve failed
+};
+
+class FractionalStep {
+ public:
+  /// `prefix` names the solver's PETSc options and log stages (see above), so two solvers can be set apart.
+  FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step, const FlowBoundaries& boundaries = {},
+                 const std::string& prefix = "flow");
+  ~FractionalStep();
+  FractionalStep(const FractionalStep&) = delete;
+  FractionalStep& operator=(const FractionalStep&) = delete;
+
+  /// Face velocity and cell pressure of the current time level (set them to start).
+  [[nodiscard]] Vec velocity() const { return velocity_; }
+  [[nodiscard]] Vec pressure() const { return pressure_; }
+
+  /// Adds a momentum source (kept by the caller, alive while this steps); sources act in the order added.
+  void add_source(MomentumSource& source) { sources_.push_back(&source); }
+
+  StepStats step();
+  [[nodiscard]] double time() const { return time_; }
+
+  /// State beyond velocity and pressure that the next step reads (for checkpoints): the last potential
+  /// (the Poisson solver's initial guess) and the last convective term (Adams-Bashforth).
+  [[nodiscard]] Vec potential() const { return phi_; }
+  [[nodiscard]] Vec previous_convection() const { return convection_old_; }
+  /// Continues from a restored state at `time` (> 0: the next step is Adams-Bashforth, not Euler).
+  void restore_time(double time) {
+    time_ = time;
+    first_step_ = time <= 0.0;
+  }
+
+ private:
+  void predict(StepStats& stats);
+  void set_boundary_rows(Vec rhs) const;
+  void balance_outflow(Vec velocity) const;
+  void project_and_correct(StepStats& stats);
+
+  const StaggeredLayout& layout_;
+  FlowBoundaries boundaries_;
+  double viscosity_;
+  double dt_;
+  double time_ = 0.0;
+  bool first_step_ = true;
+  std::vector<MomentumSource*> sources_;
+  Projection projection_;
+  Mat helmholtz_ = nullptr;
+  KSP velocity_ksp_ = nullptr;
+  Vec velocity_ = nullptr, pressure_ = nullptr;
+  Vec convection_ = nullptr, convection_old_ = nullptr, rhs_ = nullptr, work_ = nullptr, phi_ = nullptr, pressure_gradient_ = nullptr;
+  PetscLogStage predict_stage_ = 0, force_stage_ = 0, project_stage_ = 0;
+  PetscLogEvent convection_event_ = -1;
+};
+
+}  // namespace clumpflow::flow

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "clumpflow/flow/fractional_step.hpp"
+
+#include <stdexcept>
+
+#include "clumpflow/flow/momentum_operators.hpp"
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
+
+namespace clumpflow::flow {
+namespace {
+// Relative tolerances of the two solves (overridable as -<prefix>_pressure_ksp_rtol,
+// -<prefix>_velocity_ksp_rtol). On the PetIBM sphere grid, 1e-5 instead of 1e-8 for the pressure changes c_D by < 1e-6
+// relative (docs/flow.md, solver choices).
+constexpr double kPoissonTolerance = 1e-6;
+constexpr double kViscousTolerance = 1e-8;
+
+// A log stage or event by name, registered once per process (several solvers may share it).
+PetscLogStage log_stage(const std::string& name) {
+  PetscLogStage stage = -1;
+  CLUMPFLOW_PETSC(PetscLogStageGetId(name.c_str(), &stage));
+  if (stage < 0) CLUMPFLOW_PETSC(PetscLogStageRegister(name.c_str(), &stage));
+  return stage;
+}
+
+PetscLogEvent log_event(const std::string& name) {
+  PetscLogEvent event = -1;
+  CLUMPFLOW_PETSC(PetscLogEventGetId(name.c_str(), &event));
+  if (event < 0) CLUMPFLOW_PETSC(PetscLogEventRegister(name.c_str(), DM_CLASSID, &event));
+  return event;
+}
+
+double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
+  const double smallest = layout.smallest_cell_width();
+  return nu * dt / (smallest * smallest);
+}
+}  // namespace
+
+FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
+                               const FlowBoundaries& boundaries, const std::string& prefix)
+    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step),
+      projection_(layout, kPoissonTolerance, prefix + "_pressure_") {
+  boundaries_.validate();
+  for (int d = 0; d < 3; ++d) {
+    if (boundaries_.periodic(d) != layout_.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
+  }
+  helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
+  CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
+  CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, (prefix + "_velocity_").c_str()));
+  CLUMPFLOW_PETSC(KSPSetOperators(velocity_ksp_, helmholtz_, helmholtz_));
+  CLUMPFLOW_PETSC(KSPSetType(velocity_ksp_, KSPGMRES));
+  CLUMPFLOW_PETSC(KSPSetTolerances(velocity_ksp_, kViscousTolerance, PETSC_DEFAULT, PETSC_DEFAULT, 1000));
+  PC velocity_pc = nullptr;
+  CLUMPFLOW_PETSC(KSPGetPC(velocity_ksp_, &velocity_pc));
+  // I - (dt nu/2) L is diagonally dominant while nu dt/h^2 <~ 1: Jacobi (5 iterations at Re 100, h = D/16); at low Re it
+  // becomes Poisson-like (80 Jacobi iterations at nu dt/h^2 = 32) and algebraic multigrid wins
+  CLUMPFLOW_PETSC(PCSetType(velocity_pc, viscous_number(layout_, viscosity_, dt_) > 1.0 ? PCGAMG : PCJACOBI));
+  CLUMPFLOW_PETSC(KSPSetInitialGuessNonzero(velocity_ksp_, PETSC_TRUE));
+  CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
+  CLUMPFLOW_PETSC(KSPSetUp(velocity_ksp_));  // reads every -<prefix>_velocity_ option now
+  projection_.poisson().use_solution_as_initial_guess(true);  // phi of the last step is the guess for this one
+  for (Vec* v : {&velocity_, &convection_, &convection_old_, &rhs_, &work_, &pressure_gradient_}) {
+    CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
+  }
+  for (Vec* v : {&pressure_, &phi_}) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), v));
+  predict_stage_ = log_stage(prefix + " predict");
+  force_stage_ = log_stage(prefix + " force");
+  project_stage_ = log_stage(prefix + " project");
+  convection_event_ = log_event(prefix + " convection");  // -log_view's line for the convective term
+}
+
+FractionalStep::~FractionalStep() {
+  KSPDestroy(&velocity_ksp_);
+  MatDestroy(&helmholtz_);
+  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &work_, &phi_, &pressure_gradient_}) VecDestroy(v);
+}
+
+// (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2
+void FractionalStep::predict(StepStats& stats) {
+  CLUMPFLOW_PETSC(PetscLogStagePush(predict_stage_));
+  CLUMPFLOW_PETSC(PetscLogEventBegin(convection_event_, nullptr, nullptr, nullptr, nullptr));
+  convective_term(layout_, velocity_, convection_, boundaries_);
+  CLUMPFLOW_PETSC(PetscLogEventEnd(convection_event_, nullptr, nullptr, nullptr, nullptr));
+  if (first_step_) CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
+  CLUMPFLOW_PETSC(MatMult(helmholtz_, velocity_, rhs_));
+  CLUMPFLOW_PETSC(VecAXPBY(rhs_, 2.0, -1.0, velocity_));                   // 2 u - A u
+  CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
+  projection_.operators().gradient(pressure_, pressure_gradient_);
+  CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
+  for (MomentumSource* source : sources_) source->add_to_rhs(rhs_, dt_, time_);  // + dt f
+  set_boundary_rows(rhs_);
+  CLUMPFLOW_PETSC(KSPSolve(velocity_ksp_, rhs_, velocity_));
+  balance_outflow(velocity_);
+  CLUMPFLOW_PETSC(KSPGetIterationNumber(velocity_ksp_, &stats.velocity_iterations));
+  CLUMPFLOW_PETSC(KSPGetConvergedReason(velocity_ksp_, &stats.velocity_reason));
+  CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
+  CLUMPFLOW_PETSC(PetscLogStagePop());
+}
+
+void FractionalStep::set_boundary_rows(Vec rhs) const {
+  const StagArrayRead old(layout_.face_dm(), velocity_);
+  const StagArrayWrite out(layout_.face_dm(), rhs);
+  const auto u = old.get();
+  const auto r = out.get();
+  for (int d = 0; d < 3; ++d) {
+    const PetscInt slot = layout_.face_slot(d);
+    for_each_owned_face(layout_, d, [&](const Index3& f) {
+      if (!is_boundary_face(layout_, d, f)) return;
+      const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
+      double value = 0.0;  // free-slip wall: no normal velocity
+      if (boundaries_.at(d, side) == FlowBoundary::uniform_inflow) value = boundaries_.inflow_speed;
+      if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) {
+        // du/dt + U du/dx = 0, first-order upwind from the last interior face
+        const double outflow = u[f[2]][f[1]][f[0]][slot];
+        const double inside = u[f[2]][f[1]][f[0] - 1][slot];
+        value = outflow - boundaries_.inflow_speed * dt_ * (outflow - inside) / layout_.cell_width(0, f[0] - 1);
+      }
+      r[f[2]][f[1]][f[0]][slot] = value;
+    });
+  }
+}
+
+void FractionalStep::balance_outflow(Vec velocity) const {
+  if (boundaries_.at(0, 1) != FlowBoundary::convective_outflow) return;
+  const PetscInt slot = layout_.face_slot(0);
+  std::array<double, 3> sums{};  // inflow flux, outflow flux, outflow area
+  {
+    const StagArrayRead array(layout_.face_dm(), velocity);
+    for_each_owned_face(layout_, 0, [&](const Index3& f) {
+      if (!is_boundary_face(layout_, 0, f)) return;
+      const double area = layout_.face_area(0, f);
+      const double flux = array.get()[f[2]][f[1]][f[0]][slot] * area;
+      if (f[0] == 0) {
+        sums[0] += flux;
+      } else {
+        sums[1] += flux;
+        sums[2] += area;
+      }
+    });
+  }
+  CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3, MPI_DOUBLE, MPI_SUM, PetscObjectComm(reinterpret_cast<PetscObject>(velocity))));
+  const double shift = (sums[0] - sums[1]) / sums[2];  // the same correction on every outflow face
+  const StagArrayWrite array(layout_.face_dm(), velocity);
+  for_each_owned_face(layout_, 0, [&](const Index3& f) {
+    if (f[0] == layout_.cells(0)) array.get()[f[2]][f[1]][f[0]][slot] += shift;
+  });
+}
+
+void FractionalStep::project_and_correct(StepStats& stats) {
+  CLUMPFLOW_PETSC(PetscLogStagePush(project_stage_));
+  const PoissonSolveStats poisson = projection_.project(velocity_, phi_);  // u = u* - G phi
+  stats.pressure_iterations = poisson.iterations;
+  stats.pressure_reason = poisson.reason;
+  CLUMPFLOW_PETSC(VecAXPY(pressure_, 1.0 / dt_, phi_));                        // p += phi / dt
+  CLUMPFLOW_PETSC(PetscLogStagePop());
+}
+
+StepStats FractionalStep::step() {
+  StepStats stats;
+  predict(stats);
+  if (!sources_.empty()) {
+    CLUMPFLOW_PETSC(PetscLogStagePush(force_stage_));
+    for (MomentumSource* source : sources_) source->correct_prediction(velocity_, dt_, time_);
+    CLUMPFLOW_PETSC(PetscLogStagePop());
+  }
+  project_and_correct(stats);
+  first_step_ = false;
+  time_ += dt_;
+  return stats;
+}
+
+}  // namespace clumpflow::flow

@@ -1,0 +1,140 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "clumpflow/flow/momentum_operators.hpp"
+
+#include <array>
+#include <vector>
+
+#include "clumpflow/flow/face_loops.hpp"
+#include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/stag_arrays.hpp"
+
+namespace clumpflow::flow {
+namespace {
+
+DMStagStencil face_stencil(int d, const Index3& index) {
+  DMStagStencil s{};
+  s.loc = low_face_location(d);
+  s.i = index[0], s.j = index[1], s.k = index[2], s.c = 0;
+  return s;
+}
+
+/// Linear interpolation weight of the value at centre `upper` for position x between centres upper-1 and upper.
+double upper_weight(const StaggeredLayout& layout, int a, PetscInt upper, double x) {
+  return (x - layout.centre(a, upper - 1)) / layout.centre_spacing(a, upper);
+}
+
+/// The geometry of one axis that the convective term reads at every face, tabulated once per call (the layout's
+/// accessors wrap periodic indices and look positions up on each call).
+struct AxisGeometry {
+  std::vector<double> centre_spacing;  ///< [m]: centre m-1 to centre m, m = 0..n (the ends only on a periodic axis)
+  std::vector<double> face_weight;     ///< [m]: the weight of centre m for face m's position between centres m-1 and m
+  std::vector<double> cell_width;      ///< [m], m = 0..n-1
+
+  AxisGeometry(const StaggeredLayout& layout, int a) {
+    const PetscInt n = layout.cells(a);
+    centre_spacing.assign(static_cast<std::size_t>(n + 1), 0.0);
+    face_weight.assign(static_cast<std::size_t>(n + 1), 0.0);
+    for (PetscInt m = layout.periodic(a) ? 0 : 1; m <= (layout.periodic(a) ? n : n - 1); ++m) {
+      centre_spacing[static_cast<std::size_t>(m)] = layout.centre_spacing(a, m);
+      face_weight[static_cast<std::size_t>(m)] = upper_weight(layout, a, m, layout.face_position(a, m));
+    }
+    for (PetscInt m = 0; m < n; ++m) cell_width.push_back(layout.cell_width(a, m));
+  }
+};
+
+}  // namespace
+
+Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries) {
+  Mat matrix = nullptr;
+  CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_matrix_dm(), &matrix));
+  for (int d = 0; d < 3; ++d) {
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      const DMStagStencil row = face_stencil(d, f);
+      std::vector<DMStagStencil> columns{row};
+      std::vector<PetscScalar> values{1.0};
+      if (!is_boundary_face(layout, d, f)) {
+        for (int a = 0; a < 3; ++a) {
+          const PetscInt m = f[static_cast<std::size_t>(a)];
+          const bool periodic = layout.periodic(a);  // neighbours across the ends are the periodic images
+          double width = 0.0, low = 0.0, high = 0.0;  // control-volume width and neighbour distances
+          if (a == d) {
+            width = layout.centre_spacing(a, m);
+            low = layout.cell_width(a, m - 1);
+            high = layout.cell_width(a, m);
+          } else {
+            // free-slip wall: a mirror ghost one cell width away with the same value (zero flux, but it sets the
+            // width), so the three-point second difference 2[(u+ - u)/d+ - (u - u-)/d-]/(d+ + d-) stays consistent
+            const double cell = layout.cell_width(a, m);
+            low = m > 0 || periodic ? layout.centre_spacing(a, m) : cell;
+            high = m + 1 < layout.cells(a) || periodic ? layout.centre_spacing(a, m + 1) : cell;
+            width = 0.5 * (low + high);
+          }
+          const std::array<bool, 2> wall = {a != d && !periodic && m == 0, a != d && !periodic && m + 1 == layout.cells(a)};
+          for (const auto& [distance, step] : {std::pair{low, PetscInt{-1}}, std::pair{high, PetscInt{1}}}) {
+            const int side = step < 0 ? 0 : 1;
+            if (wall[static_cast<std::size_t>(side)]) {
+              // mirror ghost (= u): no contribution; antisymmetric ghost (= -u, zero on the boundary): 2u difference
+              if (!boundaries.tangential_mirrored(a, side)) values[0] += 2.0 * alpha / (distance * width);
+              continue;
+            }
+            const double coefficient = alpha / (distance * width);  // alpha * d/dx (d/dx) in flux form
+            values[0] += coefficient;
+            columns.push_back(face_stencil(d, shifted(f, a, step)));
+            values.push_back(-coefficient);
+          }
+        }
+      }
+      CLUMPFLOW_PETSC(DMStagMatSetValuesStencil(layout.face_matrix_dm(), matrix, 1, &row, static_cast<PetscInt>(columns.size()), columns.data(),
+                                                values.data(), INSERT_VALUES));
+    });
+  }
+  CLUMPFLOW_PETSC(MatAssemblyBegin(matrix, MAT_FINAL_ASSEMBLY));
+  CLUMPFLOW_PETSC(MatAssemblyEnd(matrix, MAT_FINAL_ASSEMBLY));
+  return matrix;
+}
+
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries) {
+  const std::array<AxisGeometry, 3> geometry = {AxisGeometry(layout, 0), AxisGeometry(layout, 1), AxisGeometry(layout, 2)};
+  const StagArrayRead u_array(layout.face_dm(), velocity);
+  const StagArrayWrite n_array(layout.face_dm(), result);
+  const auto u = u_array.get();
+  const auto n = n_array.get();
+  auto value = [&](int d, const Index3& f) { return u[f[2]][f[1]][f[0]][layout.face_slot(d)]; };
+  for (int d = 0; d < 3; ++d) {
+    const AxisGeometry& along = geometry[static_cast<std::size_t>(d)];
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      double total = 0.0;
+      if (!is_boundary_face(layout, d, f)) {
+        const auto fd = static_cast<std::size_t>(f[static_cast<std::size_t>(d)]);
+        // d(u_d u_d)/dx_d between the centres of cells fd-1 and fd (midpoints of neighbouring faces)
+        const double centre_high = 0.5 * (value(d, f) + value(d, shifted(f, d, 1)));
+        const double centre_low = 0.5 * (value(d, shifted(f, d, -1)) + value(d, f));
+        total += (centre_high * centre_high - centre_low * centre_low) / along.centre_spacing[fd];
+        const double w = along.face_weight[fd];  // the face between centres fd-1, fd
+        for (int a = 0; a < 3; ++a) {
+          if (a == d) continue;
+          const AxisGeometry& across = geometry[static_cast<std::size_t>(a)];
+          const PetscInt m = f[static_cast<std::size_t>(a)];
+          // flux u_a u_d through the control-volume side at the a-face with index side (m or m + 1)
+          auto flux = [&](PetscInt side) {
+            const Index3 at_side = shifted(f, a, side - m);  // a-index = side, same d-index
+            const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
+            double carried = 0.0;
+            if (!layout.periodic(a) && (side == 0 || side == layout.cells(a))) {
+              // on the boundary: zero-gradient tangential velocity (walls, outflow) or zero (inflow)
+              carried = boundaries.tangential_mirrored(a, side == 0 ? 0 : 1) ? value(d, f) : 0.0;
+            } else {
+              const double wa = across.face_weight[static_cast<std::size_t>(side)];
+              carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);
+            }
+            return transport * carried;
+          };
+          total += (flux(m + 1) - flux(m)) / across.cell_width[static_cast<std::size_t>(m)];
+        }
+      }
+      n[f[2]][f[1]][f[0]][layout.face_slot(d)] = total;
+    });
+  }
+}
+
+}  // namespace clumpflow::flow
