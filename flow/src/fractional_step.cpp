@@ -40,7 +40,7 @@ double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
 FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
                                const FlowBoundaries& boundaries, const std::string& prefix)
     : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step),
-      projection_(layout, kPoissonTolerance, prefix + "_pressure_") {
+      projection_(layout, kPoissonTolerance, prefix + "_pressure_", boundaries.pressure_boundaries()) {
   boundaries_.validate();
   for (int d = 0; d < 3; ++d) {
     if (boundaries_.periodic(d) != layout_.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
@@ -80,7 +80,7 @@ FractionalStep::~FractionalStep() {
 void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(predict_stage_));
   CLUMPFLOW_PETSC(PetscLogEventBegin(convection_event_, nullptr, nullptr, nullptr, nullptr));
-  convective_term(layout_, velocity_, convection_, boundaries_);
+  convective_term(layout_, velocity_, convection_, boundaries_, time_);
   CLUMPFLOW_PETSC(PetscLogEventEnd(convection_event_, nullptr, nullptr, nullptr, nullptr));
   if (first_step_) CLUMPFLOW_PETSC(VecCopy(convection_, convection_old_));
   CLUMPFLOW_PETSC(MatMult(helmholtz_, velocity_, rhs_));
@@ -98,53 +98,108 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePop());
 }
 
+std::array<double, 3> FractionalStep::boundary_point(int d, const Index3& f, int axis, int side) const {
+  std::array<double, 3> point{};
+  for (int a = 0; a < 3; ++a) {
+    const PetscInt m = f[static_cast<std::size_t>(a)];
+    point[static_cast<std::size_t>(a)] = a == axis ? layout_.face_position(a, side == 0 ? 0 : layout_.cells(a))
+                                         : a == d  ? layout_.face_position(a, m)
+                                                   : layout_.centre(a, m);
+  }
+  return point;
+}
+
 void FractionalStep::set_boundary_rows(Vec rhs) const {
   const StagArrayRead old(layout_.face_dm(), velocity_);
   const StagArrayWrite out(layout_.face_dm(), rhs);
   const auto u = old.get();
   const auto r = out.get();
+  const double next_time = time_ + dt_;
   for (int d = 0; d < 3; ++d) {
     const PetscInt slot = layout_.face_slot(d);
     for_each_owned_face(layout_, d, [&](const Index3& f) {
       if (!is_boundary_face(layout_, d, f)) return;
       const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
-      double value = 0.0;  // free-slip wall: no normal velocity
-      if (boundaries_.at(d, side) == FlowBoundary::uniform_inflow) value = boundaries_.inflow_speed;
-      if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) {
-        // du/dt + U du/dx = 0, first-order upwind from the last interior face
-        const double outflow = u[f[2]][f[1]][f[0]][slot];
-        const double inside = u[f[2]][f[1]][f[0] - 1][slot];
-        value = outflow - boundaries_.inflow_speed * dt_ * (outflow - inside) / layout_.cell_width(0, f[0] - 1);
+      const Index3 inside_face = shifted(f, d, side == 0 ? 1 : -1);  // the last interior face along d
+      const double boundary = u[f[2]][f[1]][f[0]][slot];
+      const double inside = u[inside_face[2]][inside_face[1]][inside_face[0]][slot];
+      const FaceBoundary& b = boundaries_.side(d, side);
+      double value = 0.0;  // walls: no normal velocity
+      switch (b.kind) {
+        case FlowBoundary::velocity_inlet:
+          value = boundaries_.prescribed(d, side, d, boundary_point(d, f, d, side), next_time);
+          break;
+        case FlowBoundary::convective_outflow: {
+          // du/dt + U_c du/dn = 0, first-order upwind from the last interior face
+          const double width = layout_.cell_width(d, side == 0 ? 0 : layout_.cells(d) - 1);
+          value = boundary - b.convection_speed * dt_ * (boundary - inside) / width;
+          break;
+        }
+        case FlowBoundary::pressure_outlet:
+          value = inside;  // zero normal gradient; the projection then corrects it
+          break;
+        default:
+          break;
       }
       r[f[2]][f[1]][f[0]][slot] = value;
     });
   }
+  // Crank-Nicolson rows next to a boundary that prescribes a tangential velocity g: the antisymmetric ghost 2 g - u
+  // adds a (b(g^n) + b(g^n+1)) to the right-hand side, b = 2 g / (cell width x control-volume width)
+  const double alpha = 0.5 * dt_ * viscosity_;
+  for (int d = 0; d < 3; ++d) {
+    const PetscInt slot = layout_.face_slot(d);
+    for (int a = 0; a < 3; ++a) {
+      if (a == d || layout_.periodic(a)) continue;
+      for (int side = 0; side < 2; ++side) {
+        if (boundaries_.tangential_mirrored(a, side) || !boundaries_.prescribes_motion(a, side, d)) continue;
+        const PetscInt m = side == 0 ? 0 : layout_.cells(a) - 1;
+        for_each_owned_face(layout_, d, [&](const Index3& f) {
+          if (f[static_cast<std::size_t>(a)] != m || is_boundary_face(layout_, d, f)) return;
+          const auto point = boundary_point(d, f, a, side);
+          const double g = boundaries_.prescribed(a, side, d, point, time_) + boundaries_.prescribed(a, side, d, point, next_time);
+          r[f[2]][f[1]][f[0]][slot] += 2.0 * alpha * g * tangential_ghost_weight(layout_, d, f, a);
+        });
+      }
+    }
+  }
 }
 
+// The net inflow through the box, spread uniformly over the convective outflows (none when a pressure outlet exists)
 void FractionalStep::balance_outflow(Vec velocity) const {
-  if (boundaries_.at(0, 1) != FlowBoundary::convective_outflow) return;
-  const PetscInt slot = layout_.face_slot(0);
+  if (boundaries_.has_pressure_outlet() || !boundaries_.has_convective_outflow()) return;
   std::array<double, 3> sums{};  // inflow flux, outflow flux, outflow area
   {
     const StagArrayRead array(layout_.face_dm(), velocity);
-    for_each_owned_face(layout_, 0, [&](const Index3& f) {
-      if (!is_boundary_face(layout_, 0, f)) return;
-      const double area = layout_.face_area(0, f);
-      const double flux = array.get()[f[2]][f[1]][f[0]][slot] * area;
-      if (f[0] == 0) {
-        sums[0] += flux;
-      } else {
-        sums[1] += flux;
-        sums[2] += area;
-      }
-    });
+    for (int d = 0; d < 3; ++d) {
+      if (layout_.periodic(d)) continue;
+      const PetscInt slot = layout_.face_slot(d);
+      for_each_owned_face(layout_, d, [&](const Index3& f) {
+        if (!is_boundary_face(layout_, d, f)) return;
+        const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
+        const double area = layout_.face_area(d, f);
+        const double flux = array.get()[f[2]][f[1]][f[0]][slot] * area;  // along +d
+        if (boundaries_.at(d, side) != FlowBoundary::convective_outflow) {
+          sums[0] += side == 0 ? flux : -flux;
+        } else {
+          sums[1] += side == 0 ? -flux : flux;
+          sums[2] += area;
+        }
+      });
+    }
   }
   CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3, MPI_DOUBLE, MPI_SUM, PetscObjectComm(reinterpret_cast<PetscObject>(velocity))));
-  const double shift = (sums[0] - sums[1]) / sums[2];  // the same correction on every outflow face
+  const double shift = (sums[0] - sums[1]) / sums[2];  // the same outward correction on every outflow face
   const StagArrayWrite array(layout_.face_dm(), velocity);
-  for_each_owned_face(layout_, 0, [&](const Index3& f) {
-    if (f[0] == layout_.cells(0)) array.get()[f[2]][f[1]][f[0]][slot] += shift;
-  });
+  for (int d = 0; d < 3; ++d) {
+    if (layout_.periodic(d)) continue;
+    const PetscInt slot = layout_.face_slot(d);
+    for_each_owned_face(layout_, d, [&](const Index3& f) {
+      if (!is_boundary_face(layout_, d, f)) return;
+      const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
+      if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) array.get()[f[2]][f[1]][f[0]][slot] += side == 0 ? -shift : shift;
+    });
+  }
 }
 
 void FractionalStep::project_and_correct(StepStats& stats) {

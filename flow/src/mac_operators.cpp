@@ -43,7 +43,15 @@ void MacOperators::gradient(Vec cells, Vec faces) const {
         for (PetscInt i = owned.begin[0]; i < end[0]; ++i) {
           const PetscInt index = d == 0 ? i : d == 1 ? j : k;
           if (!layout_.periodic(d) && (index == 0 || index == layout_.cells(d))) {
+            const bool high = index != 0;
             g[k][j][i][slot] = 0.0;
+            if (boundaries_.face[static_cast<std::size_t>(d)][high ? 1 : 0] == PressureBoundary::dirichlet_zero) {
+              // p = 0 on the face, half a cell from the centre of the cell inside
+              const PetscInt di = d == 0 && high, dj = d == 1 && high, dk = d == 2 && high;
+              const double p_inside = p[k - dk][j - dj][i - di][sc];
+              const double half = 0.5 * layout_.cell_width(d, high ? index - 1 : 0);
+              g[k][j][i][slot] = high ? (0.0 - p_inside) / half : (p_inside - 0.0) / half;
+            }
             continue;
           }
           const PetscInt di = d == 0, dj = d == 1, dk = d == 2;

@@ -44,6 +44,16 @@ struct AxisGeometry {
 
 }  // namespace
 
+double tangential_ghost_weight(const StaggeredLayout& layout, int d, const Index3& f, int a) {
+  const PetscInt m = f[static_cast<std::size_t>(a)];
+  const double cell = layout.cell_width(a, m);
+  const bool periodic = layout.periodic(a);
+  const double low = m > 0 || periodic ? layout.centre_spacing(a, m) : cell;
+  const double high = m + 1 < layout.cells(a) || periodic ? layout.centre_spacing(a, m + 1) : cell;
+  (void)d;
+  return 1.0 / (cell * (0.5 * (low + high)));
+}
+
 Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries) {
   Mat matrix = nullptr;
   CLUMPFLOW_PETSC(DMCreateMatrix(layout.face_matrix_dm(), &matrix));
@@ -93,7 +103,7 @@ Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBo
   return matrix;
 }
 
-void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries) {
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries, double time) {
   const std::array<AxisGeometry, 3> geometry = {AxisGeometry(layout, 0), AxisGeometry(layout, 1), AxisGeometry(layout, 2)};
   const StagArrayRead u_array(layout.face_dm(), velocity);
   const StagArrayWrite n_array(layout.face_dm(), result);
@@ -121,8 +131,19 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
             const double transport = (1.0 - w) * value(a, shifted(at_side, d, -1)) + w * value(a, at_side);
             double carried = 0.0;
             if (!layout.periodic(a) && (side == 0 || side == layout.cells(a))) {
-              // on the boundary: zero-gradient tangential velocity (walls, outflow) or zero (inflow)
-              carried = boundaries.tangential_mirrored(a, side == 0 ? 0 : 1) ? value(d, f) : 0.0;
+              // on the boundary: zero-gradient tangential velocity (free-slip walls, outlets) or the prescribed one
+              // (no-slip walls, inlets)
+              const int boundary_side = side == 0 ? 0 : 1;
+              if (boundaries.tangential_mirrored(a, boundary_side)) {
+                carried = value(d, f);
+              } else if (boundaries.prescribes_motion(a, boundary_side, d)) {
+                std::array<double, 3> point{};
+                for (int b = 0; b < 3; ++b) {
+                  const PetscInt fb = f[static_cast<std::size_t>(b)];
+                  point[static_cast<std::size_t>(b)] = b == a ? layout.face_position(a, side) : b == d ? layout.face_position(b, fb) : layout.centre(b, fb);
+                }
+                carried = boundaries.prescribed(a, boundary_side, d, point, time);
+              }
             } else {
               const double wa = across.face_weight[static_cast<std::size_t>(side)];
               carried = (1.0 - wa) * value(d, shifted(at_side, a, -1)) + wa * value(d, at_side);

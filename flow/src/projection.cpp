@@ -5,8 +5,9 @@
 
 namespace clumpflow::flow {
 
-Projection::Projection(const StaggeredLayout& layout, double relative_tolerance, const std::string& prefix)
-    : layout_(layout), operators_(layout), poisson_(layout, PressureBoundaries{}, relative_tolerance, prefix) {
+Projection::Projection(const StaggeredLayout& layout, double relative_tolerance, const std::string& prefix,
+                       const PressureBoundaries& boundaries)
+    : layout_(layout), operators_(layout, boundaries), poisson_(layout, boundaries, relative_tolerance, prefix) {
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), &divergence_));
   CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), &gradient_));
 }

@@ -50,7 +50,7 @@ double taylor_green_error(const Vortex& vortex, const std::array<flow::Stretched
                           double* divergence = nullptr) {
   const flow::StaggeredLayout layout(PETSC_COMM_SELF, axes, vortex.periodic());
   flow::FlowBoundaries boundaries;
-  if (vortex.p == 1) boundaries.face[1] = boundaries.face[2] = {flow::FlowBoundary::periodic, flow::FlowBoundary::periodic};
+  if (vortex.p == 1) boundaries.set_axis(1, flow::FlowBoundary::periodic), boundaries.set_axis(2, flow::FlowBoundary::periodic);
   flow::FractionalStep solver(layout, nu, dt, boundaries);
   {
     const flow::StagArrayWrite u(layout.face_dm(), solver.velocity());

@@ -8,8 +8,9 @@
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
-/// Boundary faces take their new values before the solve (inflow U, walls 0, outflow by the first-order
-/// upwind convective update u_b -= U dt (u_b - u_b-1)/dx); the outflow is then shifted uniformly so the
+/// Boundary faces take their new values before the solve (flow_boundaries.hpp: inlets their velocity at t^(n+1),
+/// walls 0, a convective outflow by the first-order upwind update u_b -= U_c dt (u_b - u_b-1)/dx, a pressure outlet
+/// the last interior value); without a pressure outlet the convective outflows are then shifted uniformly so the
 /// box's net flux is zero, which the all-Neumann projection needs.
 /// The viscous system is solved by a KSP with options prefix "<prefix>_velocity_" (GMRES + Jacobi, or GAMG when
 /// nu dt/h^2 > 1; relative tolerance 1e-8), the pressure by "<prefix>_pressure_" (CG + multigrid, relative tolerance
@@ -20,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/flow_boundaries.hpp"
 #include "clumpflow/flow/momentum_source.hpp"
 #include "clumpflow/flow/projection.hpp"
@@ -65,6 +67,8 @@ class FractionalStep {
  private:
   void predict(StepStats& stats);
   void set_boundary_rows(Vec rhs) const;
+  /// Where the boundary value of component d next to face f (normal to d) lies on side (axis, side).
+  [[nodiscard]] std::array<double, 3> boundary_point(int d, const Index3& f, int axis, int side) const;
   void balance_outflow(Vec velocity) const;
   void project_and_correct(StepStats& stats);
 

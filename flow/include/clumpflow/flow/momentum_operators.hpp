@@ -4,15 +4,18 @@
 /// staggered control volume of each face; Harlow & Welch 1965, as in PetIBM):
 ///   viscous  L u  : three-point second differences 2[(u+ - u)/d+ - (u - u-)/d-]/(d+ + d-) per axis (as PetIBM),
 ///             first order in truncation where the spacing changes, second order on uniform cells; free-slip
-///             walls by a mirror ghost (zero normal derivative);
+///             walls and outlets by a mirror ghost (zero normal derivative), no-slip walls and inlets by an
+///             antisymmetric ghost 2 g - u (g the prescribed tangential velocity, its part in the right-hand side
+///             added by the fractional step);
 ///   convective N(u) = div(u u) in divergence form, central, velocities interpolated linearly to the
 ///             control-volume faces (zero flux through walls, where the normal velocity is 0).
 /// Boundary faces (normal velocity on the domain boundary) are prescribed: L and N are not applied there.
-/// Tangential velocities: zero gradient (mirror ghost) at walls and the outflow, zero (antisymmetric ghost)
-/// at the inflow (flow_boundaries.hpp).
+/// Tangential velocities: zero gradient (mirror ghost) at free-slip walls and outlets, prescribed (antisymmetric
+/// ghost) at no-slip walls and inlets (flow_boundaries.hpp).
 #include <petscdmstag.h>
 #include <petscmat.h>
 
+#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/flow_boundaries.hpp"
 #include "clumpflow/flow/staggered_layout.hpp"
 
@@ -21,7 +24,11 @@ namespace clumpflow::flow {
 /// Assembles A = I - alpha L on the face DM (identity rows at boundary faces).
 [[nodiscard]] Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries = {});
 
-/// result = N(velocity) at interior faces, 0 at boundary faces.
-void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries = {});
+/// result = N(velocity) at interior faces, 0 at boundary faces; `time` sets the prescribed boundary velocities.
+void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries = {}, double time = 0.0);
+
+/// 1 / (distance x control-volume width) of the ghost across the boundary of axis a next to face f (normal to d):
+/// the coefficient of the ghost in the viscous term (alpha times it in the Helmholtz row).
+[[nodiscard]] double tangential_ghost_weight(const StaggeredLayout& layout, int d, const Index3& f, int a);
 
 }  // namespace clumpflow::flow
