@@ -58,6 +58,17 @@ CLI::Validator finite_number(double minimum) {
       "NUMBER");
 }
 
+void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet) {
+  command.add_option("-o,--output", output, "Output folder (default: <scene folder>/<scene name>_output)");
+  auto* resume_flag = command.add_flag("--resume", resume, "Continue from checkpoint.h5 in the output folder");
+  auto* overwrite_flag = command.add_flag("--overwrite", overwrite, "Replace a previous run in the output folder");
+  resume_flag->excludes(overwrite_flag);
+  auto* interval = command.add_option("--progress-interval", progress_interval, "Seconds of wall time between progress lines on stderr (0: none)")
+                       ->check(finite_number(0.0))
+                       ->capture_default_str();
+  command.add_flag("--quiet", quiet, "No progress lines on stderr")->excludes(interval);
+}
+
 nlohmann::json to_json(const Eigen::Vector3d& vector) { return nlohmann::json::array({vector.x(), vector.y(), vector.z()}); }
 
 nlohmann::json to_json(const Eigen::Matrix3d& matrix) {

@@ -32,6 +32,10 @@ double require_reynolds(const std::string& option, double value);
 /// and at least `minimum`. A refusal reads "--OPTION: got 'VALUE', expected a finite number[ >= MIN]" (exit 2).
 [[nodiscard]] CLI::Validator finite_number(double minimum = -std::numeric_limits<double>::infinity());
 
+/// The options every run command shares (docs/cli.md, "Runs"): -o/--output, --resume and --overwrite (exclusive),
+/// --progress-interval SECONDS and --quiet (exclusive).
+void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet);
+
 [[nodiscard]] nlohmann::json to_json(const Eigen::Vector3d& vector);
 [[nodiscard]] nlohmann::json to_json(const Eigen::Matrix3d& matrix);
 

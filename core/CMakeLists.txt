@@ -7,6 +7,8 @@ add_library(clumpflow_core
   src/yaml_loading.cpp
   src/xdmf.cpp
   src/progress.cpp
+  src/run_folder.cpp
+  src/run_summary.cpp
   src/provenance.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.cpp
 )

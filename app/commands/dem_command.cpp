@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// `clumpflow dem SCENE.yaml [-o DIR] [--resume | --overwrite]`: runs a DEM scene (docs/dem_scene.md, docs/cli.md).
+// `clumpflow dem SCENE.yaml [-o DIR] [--resume | --overwrite] [--progress-interval S | --quiet]`: runs a DEM scene
+// (docs/dem_scene.md, docs/cli.md).
 #include <iostream>
 #include <memory>
 
@@ -16,25 +17,21 @@ Command register_dem(CLI::App& app) {
     bool resume = false;
     bool overwrite = false;
     double progress_interval = 2.0;
+    bool quiet = false;
   };
   auto options = std::make_shared<Options>();
   auto* command = app.add_subcommand("dem", "Run a DEM scene: snapshots (HDF5 + XDMF), checkpoints, summary.json");
   command->add_option("scene", options->scene, "Scene file (YAML; docs/dem_scene.md)")->required();
-  command->add_option("-o,--output", options->output, "Output directory (default: <scene folder>/<scene name>_output)");
-  command->add_flag("--resume", options->resume, "Continue from checkpoint.h5 in the output directory");
-  command->add_flag("--overwrite", options->overwrite, "Replace a previous run in the output directory");
-  command->add_option("--progress-interval", options->progress_interval,
-                      "Seconds of wall time between progress lines on stderr (0: none)")
-      ->check(finite_number(0.0))
-      ->capture_default_str();
+  add_run_options(*command, options->output, options->resume, options->overwrite, options->progress_interval, options->quiet);
   return {command, [options] {
             dem_run::RunOptions run;
             run.scene_file = options->scene;
             if (!options->output.empty()) run.output_directory = options->output;
             run.resume = options->resume;
             run.overwrite = options->overwrite;
-            run.progress_interval = options->progress_interval;
+            run.progress_interval = options->quiet ? 0.0 : options->progress_interval;
             run.version = CLUMPFLOW_VERSION;
+            run.command_line = "clumpflow dem " + options->scene;
             return dem_run::run_dem(run, std::cout, std::cerr);
           }};
 }

@@ -27,7 +27,7 @@ int run_aoa_sweep_command(const AoaSweepOptions& options, const std::vector<std:
   run.version = CLUMPFLOW_VERSION;
   run.command_line = "clumpflow study aoa-sweep " + options.study;
   for (const auto& word : extras) run.command_line += " " + word;
-  run.progress = !options.quiet;
+  run.progress_interval = options.quiet ? 0.0 : 5.0;
   const auto progress = studies::run_aoa_sweep(sweep, run);
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);

@@ -2,11 +2,14 @@
 """One timed `clumpflow ibm` run for the bench scripts beside this file (run_step_cost, run_petibm_comparison)."""
 import json
 import os
+import shutil
 import subprocess
 
 
 def run_once(binary, scene, ranks, out, petsc_options=()):
-    """Runs `binary ibm scene -o out --quiet` on `ranks` MPI ranks and returns its summary.json."""
+    """Runs `binary ibm scene -o out --quiet` on `ranks` MPI ranks into a fresh `out` and returns its summary.json.
+    The folder is removed first rather than passing --overwrite, which binaries older than the run layer lack."""
+    shutil.rmtree(out, ignore_errors=True)
     command = ["mpiexec", "-n", str(ranks)] + (["--allow-run-as-root"] if os.geteuid() == 0 else [])
     if ranks == 1:  # Open MPI binds a lone rank to core 0, which another job may be using
         command += ["--bind-to", "none"]

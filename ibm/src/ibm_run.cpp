@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -15,7 +16,10 @@
 
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
+#include "clumpflow/core/progress.hpp"
 #include "clumpflow/core/provenance.hpp"
+#include "clumpflow/core/run_folder.hpp"
+#include "clumpflow/core/run_summary.hpp"
 #include "clumpflow/ibm/body_grid.hpp"
 #include "clumpflow/ibm/coefficient_monitors.hpp"
 #include "clumpflow/ibm/control_volume_force.hpp"
@@ -71,6 +75,11 @@ Json estimate_json(const CoefficientEstimate& e) {
               {"window", {e.window_start, e.window_end}}, {"samples", e.samples}};
 }
 
+/// What a run writes into its folder (run_folder.hpp).
+bool is_ibm_output(std::string_view name) {
+  return name == "checkpoint.h5" || name == "summary.json" || name == "forces.csv" || name == "fields.h5" || name == "fields.xdmf";
+}
+
 double median(std::vector<double> values) {
   if (values.empty()) return 0.0;
   std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2), values.end());
@@ -86,6 +95,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   MPI_Comm_size(PETSC_COMM_WORLD, &ranks);
 
   // --- set-up: everything that can refuse input happens before any output exists ---
+  const RunFolder folder(options.output_directory, is_ibm_output);
+  if (!options.resume) folder.check_new_run(options.overwrite);  // a used folder is refused before anything is built
   const auto checkpoint_path = options.output_directory / "checkpoint.h5";
   std::optional<RunCounters> resumed;
   if (options.resume) resumed = checked_resume(scene, checkpoint_path, ranks);
@@ -131,7 +142,14 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   ControlVolumeForce control_volume(layout, body.extent_low - cv_offset, body.extent_high + cv_offset, nu);
   refuse_unused_petsc_options();
 
-  std::filesystem::create_directories(options.output_directory);
+  if (root) {  // the folder was checked at the start; now its old run goes (--overwrite) or its temporaries (--resume)
+    if (resumed) {
+      folder.prepare_resume("checkpoint.h5");
+    } else {
+      folder.prepare_new_run(options.overwrite);
+    }
+  }
+  CLUMPFLOW_PETSC(MPI_Barrier(PETSC_COMM_WORLD));
   ForceHistory history(options.output_directory / "forces.csv", root, resumed ? resumed->steps : -1);
   if (root) {
     std::fprintf(stderr,
@@ -163,7 +181,6 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   double next_check = scene.end.check_interval;
   std::array<double, 6> last{};
   Eigen::Vector3d last_control_volume = Eigen::Vector3d::Zero();
-  auto last_progress = std::chrono::steady_clock::now();
   const long max_steps = static_cast<long>(std::ceil(scene.end.max_time / dt - 1e-9));
   double wall_before = 0.0;  // wall time of the sessions before a resume
   if (resumed) {
@@ -184,6 +201,9 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
     write_run_checkpoint(checkpoint_path, solver, forcing, body.markers.size(), counters);
   };
 
+  // step, time, rate, ETA (to max_time) and c_D on stderr, from rank 0
+  ProgressReporter progress(std::cerr, "ibm", root ? options.progress_interval : 0.0, static_cast<std::uint64_t>(steps),
+                            static_cast<std::uint64_t>(max_steps), 1);
   try {
     while (steps < max_steps) {
       const double start = MPI_Wtime();
@@ -233,13 +253,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
         next_checkpoint += scene.checkpoint_interval;
         write_checkpoint();
       }
-      const auto now = std::chrono::steady_clock::now();
-      if (options.progress && root && now - last_progress > std::chrono::seconds(5)) {
-        last_progress = now;
-        const double per_step = median(step_seconds);
-        std::fprintf(stderr, "  step %ld  t = %.3f  c_D = %.5f  %.3f s/step  %.1f Poisson its/step  ETA (max_time) %.0f s\n", steps,
-                     solver.time(), cf.x(), per_step, double(pressure_iterations) / double(steps), per_step * double(max_steps - steps));
-      }
+      progress.update(static_cast<std::uint64_t>(steps), solver.time(),
+                      fmt::format("c_D = {:.5f}, {:.1f} Poisson its/step", cf.x(), double(pressure_iterations) / double(steps)));
     }
   } catch (const flow::RunDiverged& error) {
     status = RunStatus::diverged;
@@ -269,12 +284,11 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   results["last_step"] = Json{{"c_d", last[0]}, {"c_l_y", last[1]}, {"c_l_z", last[2]}, {"c_t_x", last[3]}, {"c_t_y", last[4]}, {"c_t_z", last[5]}};
   results["control_volume_last_step"] = Json{{"c_d", last_control_volume.x()}, {"c_l_y", last_control_volume.y()}, {"c_l_z", last_control_volume.z()},
                                              {"relative_difference_c_d", last[0] != 0.0 ? (last_control_volume.x() - last[0]) / last[0] : 0.0}};
-  Json summary{
+  const std::string status_name = status == RunStatus::converged ? "converged" : status == RunStatus::diverged ? "diverged" : "max_time_reached";
+  Json summary = run_summary_keys({"ibm", options.version, scene.source, scene.source_text, options.output_directory, options.command_line},
+                                  status_name, resumed.has_value(), wall);
+  summary.update(Json{
       {"program", "clumpflow ibm"},
-      {"version", options.version},
-      {"provenance", provenance_json(options.version, scene.source_text)},
-      {"command_line", options.command_line},
-      {"status", status == RunStatus::converged ? "converged" : status == RunStatus::diverged ? "diverged" : "max_time_reached"},
       {"converged", status == RunStatus::converged},
       {"message", message},
       {"scene", scene_echo(scene)},
@@ -306,7 +320,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
       {"coefficients_note", "forces on (1/2) rho U^2 pi d_V^2/4, torques on the same times d_V, about the centre of mass; solver frame: "
                             "x along the stream, z the body z axis for angles in the body x-y plane"},
       {"petsc_options", petsc_options_used()},
-  };
+  });
   if (root) {
     write_text_atomically(options.output_directory / "summary.json", summary.dump(2) + "\n");
     const auto& c_d = results["c_d"];

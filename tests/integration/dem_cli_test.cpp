@@ -93,6 +93,12 @@ time:
               1e-12 * std::abs(summary["energy"]["initial"]["total"].get<double>()));
   EXPECT_EQ(summary["inputs"]["time"]["end"], 0.05);
   EXPECT_FALSE(summary["version"].get<std::string>().empty());
+  // the keys every run command writes alike (core/run_summary.hpp)
+  EXPECT_EQ(summary["command"], "dem");
+  EXPECT_EQ(summary["status"], "finished");
+  EXPECT_EQ(summary["resumed"], false);
+  EXPECT_EQ(summary["output_folder"], dir + "/out");
+  EXPECT_GT(summary["wall_seconds"].get<double>(), 0.0);
 }
 
 TEST(DemCli, CollidingGasConservesMomentum) {
@@ -283,6 +289,7 @@ std::string expect_kill_and_resume_bit_for_bit(const std::string& stem, const st
   }
   const auto summary = read_json(killed_dir + "/summary.json");
   EXPECT_TRUE(summary["finished"].get<bool>());
+  EXPECT_EQ(summary["resumed"], true);
   EXPECT_EQ(summary["energy"]["final"], read_json(dir + "/reference/summary.json")["energy"]["final"]);
   return dir;
 }

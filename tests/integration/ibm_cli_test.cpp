@@ -207,6 +207,7 @@ TEST(IbmCli, RunKilledAfterACheckpointResumesBitForBit) {
   EXPECT_EQ(a["results"]["c_d"], b["results"]["c_d"]);
   EXPECT_EQ(a["run"]["steps"], b["run"]["steps"]);
   EXPECT_GT(b["run"]["resumed_from_step"].get<int>(), 0);
+  EXPECT_EQ(b["resumed"], true);
 }
 
 TEST(IbmCli, AResumeOfAnotherSceneOrWithoutACheckpointIsRefused) {
@@ -224,6 +225,34 @@ TEST(IbmCli, AResumeOfAnotherSceneOrWithoutACheckpointIsRefused) {
   EXPECT_EQ(refused.exit_status, 2);
   EXPECT_NE(refused.err.find("reynolds: got '30.0'"), std::string::npos) << refused.err;
   EXPECT_NE(refused.err.find("value 20.0"), std::string::npos) << refused.err;
+}
+
+// The output-folder policy every run command shares (core/run_folder.hpp): <scene stem>_output by default, a used
+// folder refused (exit 2, the old run untouched) unless --overwrite, and --resume with --overwrite is no command.
+TEST(IbmCli, AUsedOutputFolderIsRefusedUnlessOverwrittenAndTheDefaultIsTheSceneStemOutput) {
+  const auto dir = make_temp_directory("ibm_folder_policy");
+  std::string text = kSmallScene;
+  text.replace(text.find("max_time: 1.0"), 13, "max_time: 0.2");
+  const auto scene = write_file(dir, "short.yaml", text);
+  ASSERT_EQ(run_clumpflow("ibm " + scene + " --quiet").exit_status, 0);
+  const std::string folder = dir + "/short_output";
+  ASSERT_TRUE(std::filesystem::exists(folder + "/summary.json"));
+  const std::string before = read_text(folder + "/summary.json");
+  const auto summary = nlohmann::json::parse(before);  // the keys every run command writes alike (core/run_summary.hpp)
+  EXPECT_EQ(summary["command"], "ibm");
+  EXPECT_EQ(summary["status"], "max_time_reached");
+  EXPECT_EQ(summary["resumed"], false);
+  EXPECT_EQ(summary["scene_file"], scene);
+  EXPECT_EQ(summary["output_folder"], folder);
+  EXPECT_GT(summary["wall_seconds"].get<double>(), 0.0);
+  const auto again = run_clumpflow("ibm " + scene + " --quiet");
+  EXPECT_EQ(again.exit_status, 2);
+  EXPECT_NE(again.err.find("--resume continues it, --overwrite replaces it"), std::string::npos) << again.err;
+  EXPECT_EQ(read_text(folder + "/summary.json"), before);
+  const auto replaced = run_clumpflow("ibm " + scene + " --progress-interval 0 --overwrite");
+  EXPECT_EQ(replaced.exit_status, 0) << replaced.err;
+  EXPECT_EQ(run_clumpflow("ibm " + scene + " --quiet --resume --overwrite").exit_status, 2);
+  EXPECT_EQ(run_clumpflow("ibm " + scene + " --quiet --progress-interval 1 --overwrite").exit_status, 2);
 }
 
 // A wake perturbation changes nothing before it starts (rows equal to the last digit to those of the run without

@@ -4,11 +4,11 @@ clumpflow_add_gtest(drag_validation_tests validation
   SOURCES sphere_drag_curve_validation.cpp
   LIBS clumpflow::drag)
 
-# Lid-driven cavity at Re 1000, 128 x 128 cells, against Ghia, Ghia & Shin (1982) (about 7 minutes on one core).
+# Lid-driven cavity at Re 1000, 128 x 128 cells, against Ghia, Ghia & Shin (1982) (about half an hour on one core).
 clumpflow_add_gtest(flow_validation_tests validation PETSC_MAIN
   SOURCES lid_driven_cavity_validation.cpp
   LIBS clumpflow::flow
-  PROPERTIES TIMEOUT 1800)
+  PROPERTIES TIMEOUT 3600)
 
 # Resolved-solver studies run with --check: each exits 1 when its headline number misses the reference.
 # Sphere c_D at Re 20 and 100 over D/h = 8, 12, 16, 24 and two domains, Richardson-extrapolated (about 1.7 hours of

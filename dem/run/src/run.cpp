@@ -207,7 +207,7 @@ class Session {
 
   void write_summary(bool finished, const std::optional<std::string>& failure) {
     const SummaryInput input{scene_,   engine_, record_, directory_, options_.version, wall_seconds(), checkpoint_step_,
-                             finished, failure, &rate_insertions_};
+                             finished, failure, &rate_insertions_, options_.command_line, options_.resume};
     write_text_atomically(directory_ / "summary.json", make_summary(input).dump(2) + "\n");
   }
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "clumpflow/core/provenance.hpp"
+#include "clumpflow/core/run_summary.hpp"
 #include "clumpflow/dem_run/snapshot.hpp"
 
 namespace clumpflow::dem_run {
@@ -22,10 +22,9 @@ nlohmann::json make_summary(const SummaryInput& input) {
   const dem_scene::RunControl& run = input.scene.run;
   const dem::Engine& engine = input.engine;
   const dem::TimeStepReport& report = run.time_step_report;
-  nlohmann::json summary;
-  summary["command"] = "dem";
-  summary["version"] = input.version;
-  summary["provenance"] = provenance_json(input.version, input.scene.file_text);
+  const std::string status = input.finished ? "finished" : input.failure ? "diverged" : "incomplete";
+  nlohmann::json summary = run_summary_keys({"dem", input.version, input.scene.file, input.scene.file_text, input.output_directory, input.command_line},
+                                            status, input.resumed, input.wall_seconds);
   summary["scene"] = input.scene.file.string();
   summary["output_directory"] = input.output_directory.string();
   summary["inputs"] = input.scene.echo;

@@ -91,6 +91,7 @@ SweepProgress run_aoa_sweep(const AoaSweep& sweep, const ibm::IbmRunOptions& opt
         run.output_directory = folder;
         run.command_line += fmt::format(" [case {}]", name);
         run.resume = resumable(folder);
+        run.overwrite = !run.resume;  // the sweep owns its case folders: a case run afresh replaces what it left
         if (rank == 0)
           std::fprintf(stderr, "clumpflow study aoa-sweep: %s %s\n", run.resume ? "resuming" : "running", name.c_str());
         const auto status = ibm::run_ibm_scene(scene, run);

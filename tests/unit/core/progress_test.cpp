@@ -18,6 +18,17 @@ TEST(Progress, LineShowsRateAndTimeLeft) {
   EXPECT_EQ(format_duration(3725.0), "1 h 02 min");
 }
 
+// A command's own figures end the line; a stride of 1 reads the clock every step (for seconds-long fluid steps).
+TEST(Progress, ExtraFiguresEndTheLineAndAStrideOfOneReportsTheFirstStep) {
+  std::ostringstream out;
+  const ProgressReporter reporter(out, "ibm", 1.0, 0, 40, 1);
+  EXPECT_EQ(reporter.line(10, 0.25, 5.0, "c_D = 1.25617"), "ibm: step 10/40 (25.0 %), t = 0.25 s, 2 steps/s, ETA 15.0 s, c_D = 1.25617");
+  ProgressReporter eager(out, "ibm", 1e-9, 0, 40, 1);
+  eager.update(1, 0.025, "c_D = 29.07");
+  EXPECT_NE(out.str().find("ibm: step 1/40"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find(", c_D = 29.07\n"), std::string::npos) << out.str();
+}
+
 TEST(Progress, SilentWhenOff) {
   std::ostringstream out;
   ProgressReporter progress(out, "dem", 0.0, 0, 100);

@@ -14,9 +14,10 @@ struct IbmRunOptions {
   std::filesystem::path output_directory;
   std::string version;
   std::string command_line;
-  bool progress = true;  ///< step, time, c_D, rate and ETA on stderr (rank 0), every few seconds
+  double progress_interval = 5.0;  ///< wall seconds between progress lines on stderr (rank 0); 0: none
   bool resume = false;   ///< continue from output_directory/checkpoint.h5 (same scene up to end.max_time and
                          ///< output.checkpoint_interval, same ranks)
+  bool overwrite = false;  ///< replace a previous run in output_directory (else a used folder is refused)
 };
 
 enum class RunStatus { converged, max_time_reached, diverged };

@@ -18,6 +18,7 @@ struct RunOptions {
   bool overwrite = false;
   double progress_interval = 2.0;  ///< s of wall time between progress lines; <= 0: none
   std::string version;
+  std::string command_line;  ///< echoed into summary.json
 };
 
 /// Returns 0 when the end time was reached, 1 when the run stopped on a non-finite state.

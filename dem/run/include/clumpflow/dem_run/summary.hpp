@@ -25,6 +25,8 @@ struct SummaryInput {
   bool finished = false;                 ///< reached the end time
   std::optional<std::string> failure;    ///< why the run stopped early (non-finite state)
   const std::vector<dem::RateInsertion>* rate_insertions = nullptr;  ///< the scene's, with their counters
+  std::string command_line;              ///< as the user typed it
+  bool resumed = false;                  ///< this session continued a checkpoint
 };
 
 [[nodiscard]] nlohmann::json make_summary(const SummaryInput& input);
