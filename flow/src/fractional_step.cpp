@@ -98,17 +98,6 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePop());
 }
 
-std::array<double, 3> FractionalStep::boundary_point(int d, const Index3& f, int axis, int side) const {
-  std::array<double, 3> point{};
-  for (int a = 0; a < 3; ++a) {
-    const PetscInt m = f[static_cast<std::size_t>(a)];
-    point[static_cast<std::size_t>(a)] = a == axis ? layout_.face_position(a, side == 0 ? 0 : layout_.cells(a))
-                                         : a == d  ? layout_.face_position(a, m)
-                                                   : layout_.centre(a, m);
-  }
-  return point;
-}
-
 void FractionalStep::set_boundary_rows(Vec rhs) const {
   const StagArrayRead old(layout_.face_dm(), velocity_);
   const StagArrayWrite out(layout_.face_dm(), rhs);
@@ -127,7 +116,7 @@ void FractionalStep::set_boundary_rows(Vec rhs) const {
       double value = 0.0;  // walls: no normal velocity
       switch (b.kind) {
         case FlowBoundary::velocity_inlet:
-          value = boundaries_.prescribed(d, side, d, boundary_point(d, f, d, side), next_time);
+          value = boundaries_.prescribed(d, side, d, boundary_point(layout_, d, f, d, side), next_time);
           break;
         case FlowBoundary::convective_outflow: {
           // du/dt + U_c du/dn = 0, first-order upwind from the last interior face
@@ -156,9 +145,9 @@ void FractionalStep::set_boundary_rows(Vec rhs) const {
         const PetscInt m = side == 0 ? 0 : layout_.cells(a) - 1;
         for_each_owned_face(layout_, d, [&](const Index3& f) {
           if (f[static_cast<std::size_t>(a)] != m || is_boundary_face(layout_, d, f)) return;
-          const auto point = boundary_point(d, f, a, side);
+          const auto point = boundary_point(layout_, d, f, a, side);
           const double g = boundaries_.prescribed(a, side, d, point, time_) + boundaries_.prescribed(a, side, d, point, next_time);
-          r[f[2]][f[1]][f[0]][slot] += 2.0 * alpha * g * tangential_ghost_weight(layout_, d, f, a);
+          r[f[2]][f[1]][f[0]][slot] += 2.0 * alpha * g * tangential_ghost_weight(layout_, f, a);
         });
       }
     }
@@ -171,35 +160,23 @@ void FractionalStep::balance_outflow(Vec velocity) const {
   std::array<double, 3> sums{};  // inflow flux, outflow flux, outflow area
   {
     const StagArrayRead array(layout_.face_dm(), velocity);
-    for (int d = 0; d < 3; ++d) {
-      if (layout_.periodic(d)) continue;
-      const PetscInt slot = layout_.face_slot(d);
-      for_each_owned_face(layout_, d, [&](const Index3& f) {
-        if (!is_boundary_face(layout_, d, f)) return;
-        const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
-        const double area = layout_.face_area(d, f);
-        const double flux = array.get()[f[2]][f[1]][f[0]][slot] * area;  // along +d
-        if (boundaries_.at(d, side) != FlowBoundary::convective_outflow) {
-          sums[0] += side == 0 ? flux : -flux;
-        } else {
-          sums[1] += side == 0 ? -flux : flux;
-          sums[2] += area;
-        }
-      });
-    }
+    for_each_owned_boundary_face(layout_, [&](int d, int side, const Index3& f) {
+      const double area = layout_.face_area(d, f);
+      const double flux = array.get()[f[2]][f[1]][f[0]][layout_.face_slot(d)] * area;  // along +d
+      if (boundaries_.at(d, side) != FlowBoundary::convective_outflow) {
+        sums[0] += side == 0 ? flux : -flux;
+      } else {
+        sums[1] += side == 0 ? -flux : flux;
+        sums[2] += area;
+      }
+    });
   }
   CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3, MPI_DOUBLE, MPI_SUM, PetscObjectComm(reinterpret_cast<PetscObject>(velocity))));
   const double shift = (sums[0] - sums[1]) / sums[2];  // the same outward correction on every outflow face
   const StagArrayWrite array(layout_.face_dm(), velocity);
-  for (int d = 0; d < 3; ++d) {
-    if (layout_.periodic(d)) continue;
-    const PetscInt slot = layout_.face_slot(d);
-    for_each_owned_face(layout_, d, [&](const Index3& f) {
-      if (!is_boundary_face(layout_, d, f)) return;
-      const int side = f[static_cast<std::size_t>(d)] == 0 ? 0 : 1;
-      if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) array.get()[f[2]][f[1]][f[0]][slot] += side == 0 ? -shift : shift;
-    });
-  }
+  for_each_owned_boundary_face(layout_, [&](int d, int side, const Index3& f) {
+    if (boundaries_.at(d, side) == FlowBoundary::convective_outflow) array.get()[f[2]][f[1]][f[0]][layout_.face_slot(d)] += side == 0 ? -shift : shift;
+  });
 }
 
 void FractionalStep::project_and_correct(StepStats& stats) {

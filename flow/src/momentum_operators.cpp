@@ -44,14 +44,24 @@ struct AxisGeometry {
 
 }  // namespace
 
-double tangential_ghost_weight(const StaggeredLayout& layout, int d, const Index3& f, int a) {
+double tangential_ghost_weight(const StaggeredLayout& layout, const Index3& f, int a) {
   const PetscInt m = f[static_cast<std::size_t>(a)];
   const double cell = layout.cell_width(a, m);
   const bool periodic = layout.periodic(a);
   const double low = m > 0 || periodic ? layout.centre_spacing(a, m) : cell;
   const double high = m + 1 < layout.cells(a) || periodic ? layout.centre_spacing(a, m + 1) : cell;
-  (void)d;
   return 1.0 / (cell * (0.5 * (low + high)));
+}
+
+std::array<double, 3> boundary_point(const StaggeredLayout& layout, int d, const Index3& f, int axis, int side) {
+  std::array<double, 3> point{};
+  for (int a = 0; a < 3; ++a) {
+    const PetscInt m = f[static_cast<std::size_t>(a)];
+    point[static_cast<std::size_t>(a)] = a == axis ? layout.face_position(a, side == 0 ? 0 : layout.cells(a))
+                                         : a == d  ? layout.face_position(a, m)
+                                                   : layout.centre(a, m);
+  }
+  return point;
 }
 
 Mat assemble_helmholtz(const StaggeredLayout& layout, double alpha, const FlowBoundaries& boundaries) {
@@ -137,12 +147,7 @@ void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, co
               if (boundaries.tangential_mirrored(a, boundary_side)) {
                 carried = value(d, f);
               } else if (boundaries.prescribes_motion(a, boundary_side, d)) {
-                std::array<double, 3> point{};
-                for (int b = 0; b < 3; ++b) {
-                  const PetscInt fb = f[static_cast<std::size_t>(b)];
-                  point[static_cast<std::size_t>(b)] = b == a ? layout.face_position(a, side) : b == d ? layout.face_position(b, fb) : layout.centre(b, fb);
-                }
-                carried = boundaries.prescribed(a, boundary_side, d, point, time);
+                carried = boundaries.prescribed(a, boundary_side, d, boundary_point(layout, d, f, a, boundary_side), time);
               }
             } else {
               const double wa = across.face_weight[static_cast<std::size_t>(side)];

@@ -4,7 +4,7 @@ clumpflow_add_gtest(drag_validation_tests validation
   SOURCES sphere_drag_curve_validation.cpp
   LIBS clumpflow::drag)
 
-# Lid-driven cavity at Re 1000, 128 x 128 cells, against Ghia, Ghia & Shin (1982) (about half an hour on one core).
+# Lid-driven cavity at Re 1000, 128 x 128 cells, against Ghia, Ghia & Shin (1982) (16 minutes on one core).
 clumpflow_add_gtest(flow_validation_tests validation PETSC_MAIN
   SOURCES lid_driven_cavity_validation.cpp
   LIBS clumpflow::flow

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Lid-driven cavity at Re = 1000 on 128 x 128 cells against Ghia, Ghia & Shin (1982), Tables I and II (label
-// validation: about half an hour on one core). Tolerance: 0.012 U for the reference itself (its v minimum -0.5155 lies
-// 0.012 from the spectral -0.5271 of Botella & Peyret 1998) plus 0.01 U for this grid (the deviation falls from
-// 0.018-0.020 at 64 cells; docs/validation.md).
+// validation: 16 minutes on one core). Tolerance: 0.012 U for the reference itself (its v minimum -0.5155 lies 0.012
+// from the spectral -0.5271 of Botella & Peyret 1998) plus 0.01 U for this grid (the deviation falls from 0.018 (u)
+// and 0.020 (v) at 64 cells to 0.0030 and 0.0124 at 128; docs/validation.md).
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -42,4 +42,16 @@ void for_each_owned_cell(const StaggeredLayout& layout, Body&& body) {
   return along == 0 || along == layout.cells(d);
 }
 
+/// Calls body(d, side, index) for every owned face on the box's boundary (side 0: the low face of axis d, 1: the
+/// high), axis by axis in the order of for_each_owned_face.
+template <class Body>
+void for_each_owned_boundary_face(const StaggeredLayout& layout, Body&& body) {
+  for (int d = 0; d < 3; ++d) {
+    if (layout.periodic(d)) continue;
+    for_each_owned_face(layout, d, [&](const Index3& f) {
+      if (is_boundary_face(layout, d, f)) body(d, f[static_cast<std::size_t>(d)] == 0 ? 0 : 1, f);
+    });
+  }
+}
+
 }  // namespace clumpflow::flow

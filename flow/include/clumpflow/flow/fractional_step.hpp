@@ -21,7 +21,6 @@
 #include <string>
 #include <vector>
 
-#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/flow_boundaries.hpp"
 #include "clumpflow/flow/momentum_source.hpp"
 #include "clumpflow/flow/projection.hpp"
@@ -67,8 +66,6 @@ class FractionalStep {
  private:
   void predict(StepStats& stats);
   void set_boundary_rows(Vec rhs) const;
-  /// Where the boundary value of component d next to face f (normal to d) lies on side (axis, side).
-  [[nodiscard]] std::array<double, 3> boundary_point(int d, const Index3& f, int axis, int side) const;
   void balance_outflow(Vec velocity) const;
   void project_and_correct(StepStats& stats);
 

@@ -27,8 +27,12 @@ namespace clumpflow::flow {
 /// result = N(velocity) at interior faces, 0 at boundary faces; `time` sets the prescribed boundary velocities.
 void convective_term(const StaggeredLayout& layout, Vec velocity, Vec result, const FlowBoundaries& boundaries = {}, double time = 0.0);
 
-/// 1 / (distance x control-volume width) of the ghost across the boundary of axis a next to face f (normal to d):
+/// 1 / (distance x control-volume width) of the ghost across the boundary of axis a next to face f (of any normal):
 /// the coefficient of the ghost in the viscous term (alpha times it in the Helmholtz row).
-[[nodiscard]] double tangential_ghost_weight(const StaggeredLayout& layout, int d, const Index3& f, int a);
+[[nodiscard]] double tangential_ghost_weight(const StaggeredLayout& layout, const Index3& f, int a);
+
+/// Where the boundary value of velocity component d next to face f (normal to d) lies on side (axis, side): on that
+/// face of the box, at f's position along d and the cell centre along the third axis.
+[[nodiscard]] std::array<double, 3> boundary_point(const StaggeredLayout& layout, int d, const Index3& f, int axis, int side);
 
 }  // namespace clumpflow::flow
