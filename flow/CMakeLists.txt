@@ -8,6 +8,8 @@ add_library(clumpflow_flow
   src/pressure_boundaries.cpp
   src/cell_coarsening.cpp
   src/cell_multigrid.cpp
+  src/level_faces.cpp
+  src/face_coefficient_levels.cpp
   src/pressure_poisson.cpp
   src/mac_operators.cpp
   src/projection.cpp

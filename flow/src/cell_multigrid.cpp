@@ -7,6 +7,7 @@
 #include <string>
 
 #include "clumpflow/flow/cell_coarsening.hpp"
+#include "clumpflow/flow/face_coefficient_levels.hpp"
 #include "clumpflow/core/petsc_check.hpp"
 
 namespace clumpflow::flow {
@@ -159,9 +160,11 @@ CellLevel fine_cell_level(const StaggeredLayout& layout) {
   return level;
 }
 
-Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries) {
-  Mat a = nullptr;
-  CLUMPFLOW_PETSC(MatCreateAIJ(comm, level.owned_cells(), level.owned_cells(), level.total_cells(), level.total_cells(), 7, nullptr, 6, nullptr, &a));
+namespace {
+
+/// Adds the rows of this rank's cells of a level to `a` and assembles it.
+void set_cell_poisson_values(Mat a, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries,
+                             const LevelFaceField* coefficient) {
   const auto width = [&](std::size_t d, PetscInt c) { return level.faces[d][static_cast<std::size_t>(c) + 1] - level.faces[d][static_cast<std::size_t>(c)]; };
   const auto centre = [&](std::size_t d, PetscInt c) { return 0.5 * (level.faces[d][static_cast<std::size_t>(c) + 1] + level.faces[d][static_cast<std::size_t>(c)]); };
   for (PetscInt k = level.owned_begin(2); k < level.owned_end(2); ++k)
@@ -178,18 +181,22 @@ Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::arra
           const double period = level.faces[d].back() - level.faces[d].front();
           for (int side = 0; side < 2; ++side) {
             const bool at_end = side == 0 ? c == 0 : c + 1 == n;
+            std::array<PetscInt, 3> face = cell;
+            face[d] += side;  // the low face has the cell's index, the high face the next
+            const double epsilon = coefficient != nullptr ? coefficient->at(static_cast<int>(d), face) : 1.0;  // ε_f, 1 without a coefficient
             if (at_end && !periodic[d]) {
-              if (boundaries.face[d][static_cast<std::size_t>(side)] == PressureBoundary::dirichlet_zero) diagonal += area / (0.5 * width(d, c));
+              if (boundaries.face[d][static_cast<std::size_t>(side)] == PressureBoundary::dirichlet_zero)
+                diagonal += area * epsilon / (0.5 * width(d, c));  // A_f ε_f / (half a cell)
               continue;
             }
             std::array<PetscInt, 3> neighbour = cell;
             neighbour[d] = at_end ? (side == 0 ? n - 1 : 0) : c + (side == 0 ? -1 : 1);
             if (neighbour[d] == c) continue;  // one cell across a periodic axis couples to itself
             const double spacing = std::abs(centre(d, neighbour[d]) - centre(d, c));
-            const double coefficient = area / (at_end ? period - spacing : spacing);  // A_f / delta_f, across the period at an end
+            const double conductance = area * epsilon / (at_end ? period - spacing : spacing);  // A_f ε_f / delta_f, across the period at an end
             columns[count] = level.global_row(neighbour);
-            values[count++] = -coefficient;
-            diagonal += coefficient;
+            values[count++] = -conductance;
+            diagonal += conductance;
           }
         }
         columns[0] = level.global_row(cell);
@@ -198,10 +205,27 @@ Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::arra
       }
   CLUMPFLOW_PETSC(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
   CLUMPFLOW_PETSC(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
+}
+
+}  // namespace
+
+Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries,
+                          const LevelFaceField* coefficient) {
+  Mat a = nullptr;
+  CLUMPFLOW_PETSC(MatCreateAIJ(comm, level.owned_cells(), level.owned_cells(), level.total_cells(), level.total_cells(), 7, nullptr, 6, nullptr, &a));
+  set_cell_poisson_values(a, level, periodic, boundaries, coefficient);
   return a;
 }
 
-CellMultigrid::CellMultigrid(const StaggeredLayout& layout, const PressureBoundaries& boundaries, PetscInt coarsest_cells) {
+void reassemble_cell_poisson(Mat matrix, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries,
+                             const LevelFaceField& coefficient) {
+  CLUMPFLOW_PETSC(MatSetOption(matrix, MAT_NEW_NONZERO_LOCATION_ERR, PETSC_TRUE));  // the sparsity stays
+  CLUMPFLOW_PETSC(MatZeroEntries(matrix));
+  set_cell_poisson_values(matrix, level, periodic, boundaries, &coefficient);
+}
+
+CellMultigrid::CellMultigrid(const StaggeredLayout& layout, const PressureBoundaries& boundaries, PetscInt coarsest_cells)
+    : periodic_(layout.periodic_axes()), boundaries_(boundaries) {
   levels_.push_back(fine_cell_level(layout));
   const std::array<bool, 3>& periodic = layout.periodic_axes();
   while (levels_.back().total_cells() > coarsest_cells && (coarsens(levels_.back(), 0) || coarsens(levels_.back(), 1) || coarsens(levels_.back(), 2))) {
@@ -210,6 +234,12 @@ CellMultigrid::CellMultigrid(const StaggeredLayout& layout, const PressureBounda
     operators_.push_back(assemble_cell_poisson(comm_of(layout.cell_dm()), coarse, periodic, boundaries));
     levels_.push_back(std::move(coarse));
   }
+}
+
+void CellMultigrid::set_face_coefficient(const FaceCoefficientLevels& coefficients) {
+  if (coefficients.levels() != levels_.size()) throw std::logic_error("cell multigrid: the face coefficient is not on its levels");
+  for (std::size_t l = 1; l < levels_.size(); ++l)
+    reassemble_cell_poisson(operators_[l - 1], levels_[l], periodic_, boundaries_, coefficients.level(l));
 }
 
 CellMultigrid::~CellMultigrid() {

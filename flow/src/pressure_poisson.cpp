@@ -58,14 +58,26 @@ PressurePoisson::~PressurePoisson() {
 
 void PressurePoisson::assemble() {
   // the same assembly as the multigrid's coarse levels, on the fine cells in the cell DM's numbering
-  matrix_ = assemble_cell_poisson(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm())), fine_cell_level(layout_),
-                                  layout_.periodic_axes(), boundaries_);
+  fine_level_ = fine_cell_level(layout_);
+  matrix_ = assemble_cell_poisson(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.cell_dm())), fine_level_, layout_.periodic_axes(), boundaries_);
   if (boundaries_.all_neumann()) {
     MatNullSpace constants = nullptr;
     CLUMPFLOW_PETSC(MatNullSpaceCreate(PetscObjectComm(reinterpret_cast<PetscObject>(matrix_)), PETSC_TRUE, 0, nullptr, &constants));
     CLUMPFLOW_PETSC(MatSetNullSpace(matrix_, constants));
     CLUMPFLOW_PETSC(MatNullSpaceDestroy(&constants));
   }
+}
+
+void PressurePoisson::set_face_coefficient(Vec face_coefficient) {
+  if (!coefficients_) {
+    std::vector<CellLevel> levels = {fine_level_};
+    if (hierarchy_)
+      for (std::size_t l = 1; l < hierarchy_->levels(); ++l) levels.push_back(hierarchy_->level(l));
+    coefficients_ = std::make_unique<FaceCoefficientLevels>(layout_, std::move(levels), boundaries_);
+  }
+  coefficients_->update(face_coefficient);  // refuses a bad ε before any matrix changes
+  reassemble_cell_poisson(matrix_, fine_level_, layout_.periodic_axes(), boundaries_, coefficients_->level(0));
+  if (hierarchy_) hierarchy_->set_face_coefficient(*coefficients_);
 }
 
 void PressurePoisson::use_solution_as_initial_guess(bool enabled) {

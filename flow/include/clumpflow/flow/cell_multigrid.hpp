@@ -39,10 +39,18 @@ struct CellLevel {
 /// cell DM did not number its cells rank by rank, x fastest).
 [[nodiscard]] CellLevel fine_cell_level(const StaggeredLayout& layout);
 
+class LevelFaceField;
+class FaceCoefficientLevels;
+
 /// The finite-volume Poisson matrix sum_f A_f (p_c - p_nb) / delta_f of a level (pressure_poisson.hpp: the fine
-/// matrix itself, and each coarse level's rediscretised operator), A_f / (half a cell) at a Dirichlet face.
+/// matrix itself, and each coarse level's rediscretised operator), A_f / (half a cell) at a Dirichlet face; with a
+/// face coefficient sum_f A_f ε_f (p_c - p_nb) / delta_f (face_coefficient_levels.hpp), none meaning ε = 1.
 [[nodiscard]] Mat assemble_cell_poisson(MPI_Comm comm, const CellLevel& level, const std::array<bool, 3>& periodic,
-                                        const PressureBoundaries& boundaries);
+                                        const PressureBoundaries& boundaries, const LevelFaceField* coefficient = nullptr);
+
+/// Sets the values of a matrix of assemble_cell_poisson anew for another face coefficient (same sparsity).
+void reassemble_cell_poisson(Mat matrix, const CellLevel& level, const std::array<bool, 3>& periodic, const PressureBoundaries& boundaries,
+                             const LevelFaceField& coefficient);
 
 class CellMultigrid {
  public:
@@ -57,13 +65,21 @@ class CellMultigrid {
   [[nodiscard]] const CellLevel& level(std::size_t index) const { return levels_[index]; }
   /// The interpolation from level index + 1 to level index (rows: level index).
   [[nodiscard]] Mat interpolation(std::size_t index) const { return interpolations_[index]; }
+  /// The rediscretised operator of coarse level index >= 1.
+  [[nodiscard]] Mat coarse_operator(std::size_t index) const { return operators_[index - 1]; }
 
   /// Makes `pc` a PCMG on this hierarchy (every choice then overridable by the solver's -<prefix>pc_mg_* and
   /// -<prefix>mg_levels_* options); the coarsest level is solved directly, by an SVD pseudo-inverse when
   /// the operator is `singular` (all Neumann: the constant null space), by LU otherwise.
   void configure(PC pc, bool singular) const;
 
+  /// Re-assembles every coarse operator with the coefficient restricted to its level (`coefficients` built on these
+  /// levels), keeping the matrices PCMG holds; PCMG sets its smoothers and coarse solve up anew at the next solve.
+  void set_face_coefficient(const FaceCoefficientLevels& coefficients);
+
  private:
+  std::array<bool, 3> periodic_{};
+  PressureBoundaries boundaries_;
   std::vector<CellLevel> levels_;
   std::vector<Mat> interpolations_;
   std::vector<Mat> operators_;  ///< the rediscretised operator of levels 1, 2, ... (the fine one is the caller's)

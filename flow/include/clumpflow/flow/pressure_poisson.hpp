@@ -10,6 +10,9 @@
 /// docs/flow.md sec. solver choices) on the unpreconditioned residual; every choice overridable (-Pksp_type,
 /// -Ppc_type hypre, -Pmg_levels_pc_type jacobi, ...).
 /// All-Neumann problems carry the constant null space (the constant part of the right-hand side b = -V f is removed).
+/// Variable coefficient (set_face_coefficient): div(ε grad p) = f, sum_f A_f ε_f (p_nb - p_c) / delta_f = V_c f_c with
+/// ε given on the faces (the fluid fraction of volume-averaged flow), the multigrid's coarse operators rediscretised
+/// with ε restricted to their faces (face_coefficient_levels.hpp). Without it the operator is the one above, unchanged.
 #include <petscksp.h>
 
 #include <array>
@@ -18,6 +21,7 @@
 #include <vector>
 
 #include "clumpflow/flow/cell_multigrid.hpp"
+#include "clumpflow/flow/face_coefficient_levels.hpp"
 #include "clumpflow/flow/pressure_boundaries.hpp"
 #include "clumpflow/flow/staggered_layout.hpp"
 
@@ -60,15 +64,29 @@ class PressurePoisson {
   /// Start each solve from the values already in `solution` (the previous step's potential) instead of zero.
   void use_solution_as_initial_guess(bool enabled);
 
+  /// Makes the operator div(ε grad): sum_f A_f ε_f (p_c - p_nb) / delta_f, A_f ε_f / (half a cell) at a Dirichlet
+  /// face. `face_coefficient`: a global vector of layout.face_dm() holding ε_f in each face's normal-velocity slot (a
+  /// face field like the velocity); it is read, not kept. Collective. Re-assembles the values of the fine matrix and,
+  /// with the geometric multigrid, of every coarse operator (ε restricted as area-weighted means of the fine faces,
+  /// face_coefficient_levels.hpp), keeping the KSP, PCMG, matrices and sparsity: the preconditioner is set up anew
+  /// (smoothers, Chebyshev bounds, coarse solve; GAMG in full) at the next solve. Meant for every time step (64^3, one
+  /// rank: 0.05 s, and 0.06 s more in the next solve's set-up, docs/flow.md); the first call also builds the
+  /// restriction. Throws std::invalid_argument on every rank, leaving the
+  /// operator as it was, if ε is not finite and > 0 on an interior face or a Dirichlet boundary face (values on
+  /// Neumann boundary faces are not read).
+  void set_face_coefficient(Vec face_coefficient);
+
  private:
   void assemble();
 
   const StaggeredLayout& layout_;
   PressureBoundaries boundaries_;
+  CellLevel fine_level_;  ///< the fine cells in the cell DM's numbering
   Mat matrix_ = nullptr;
   KSP ksp_ = nullptr;
   Vec scaled_rhs_ = nullptr;
   std::unique_ptr<CellMultigrid> hierarchy_;  ///< the levels of the geometric multigrid, when it is chosen
+  std::unique_ptr<FaceCoefficientLevels> coefficients_;  ///< ε on every level, from the first set_face_coefficient
 };
 
 }  // namespace clumpflow::flow
