@@ -4,6 +4,11 @@ clumpflow_add_mpi_gtest(ibm_mpi_tests ibm_two_ranks mpi 2 300
   SOURCES ibm_ranks_test.cpp
   LIBS clumpflow::ibm)
 
+# The fluid core on two ranks: the variable-coefficient Poisson equation and its multigrid.
+clumpflow_add_mpi_gtest(flow_mpi_tests flow_two_ranks mpi 2 300
+  SOURCES flow_ranks_test.cpp
+  LIBS clumpflow::flow)
+
 # `clumpflow ibm` on 1 and 2 ranks gives the same forces (a clump at 30 degrees, coarse grid, 18 steps).
 add_test(NAME ibm_command_ranks_agree
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ibm_ranks_agree.py $<TARGET_FILE:clumpflow> ${CLUMPFLOW_MPIEXEC}
