@@ -18,3 +18,7 @@ target_link_libraries(dem_settling_benchmark PRIVATE clumpflow::options clumpflo
 # Error against run time for one Hertz contact (docs/dem.md): restitution, contact time, energy vs steps per contact.
 add_executable(dem_contact_resolution_benchmark dem_contact_resolution_benchmark.cpp)
 target_link_libraries(dem_contact_resolution_benchmark PRIVATE clumpflow::options clumpflow::dem_engine fmt::fmt)
+
+# The cost of re-setting the pressure Poisson face coefficient every time step (docs/flow.md, "Variable coefficient").
+add_executable(variable_coefficient_poisson_benchmark variable_coefficient_poisson_benchmark.cpp)
+target_link_libraries(variable_coefficient_poisson_benchmark PRIVATE clumpflow::options clumpflow::flow)
