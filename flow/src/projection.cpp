@@ -13,13 +13,27 @@ Projection::Projection(const StaggeredLayout& layout, double relative_tolerance,
 }
 
 Projection::~Projection() {
-  VecDestroy(&divergence_);
-  VecDestroy(&gradient_);
+  for (Vec* v : {&divergence_, &gradient_, &fraction_, &weighted_}) VecDestroy(v);
 }
 
-PoissonSolveStats Projection::project(Vec faces, Vec phi) {
-  operators_.divergence(faces, divergence_);             // D u*
-  const PoissonSolveStats stats = poisson_.solve(divergence_, phi);  // D G phi = D u*
+void Projection::set_face_fraction(Vec face_fraction) {
+  poisson_.set_face_coefficient(face_fraction);  // refuses a bad fraction before anything here changes
+  if (!fraction_) {
+    CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &fraction_));
+    CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &weighted_));
+  }
+  CLUMPFLOW_PETSC(VecCopy(face_fraction, fraction_));
+}
+
+PoissonSolveStats Projection::project(Vec faces, Vec phi, Vec cell_source) {
+  if (fraction_) {
+    CLUMPFLOW_PETSC(VecPointwiseMult(weighted_, fraction_, faces));  // ε u*
+    operators_.divergence(weighted_, divergence_);                    // D(ε u*)
+  } else {
+    operators_.divergence(faces, divergence_);  // D u*
+  }
+  if (cell_source) CLUMPFLOW_PETSC(VecAXPY(divergence_, 1.0, cell_source));  // + s
+  const PoissonSolveStats stats = poisson_.solve(divergence_, phi);  // D ε G phi = D(ε u*) + s
   operators_.gradient(phi, gradient_);                   // G phi
   CLUMPFLOW_PETSC(VecAXPY(faces, -1.0, gradient_));      // u = u* - G phi
   return stats;

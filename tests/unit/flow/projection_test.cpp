@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/stag_arrays.hpp"
 #include "poisson_test_problems.hpp"
 
@@ -123,4 +124,48 @@ TEST(Projection, MakesARandomFieldDivergenceFree) {
   EXPECT_LT(after, (v_max / v_min) * 1e-8 * before);
   EXPECT_GT(stats.reason, 0);
   for (Vec* v : {&u, &phi, &div}) VecDestroy(v);
+}
+
+// Volume-averaged continuity: with a face fraction ε (0.5 ... 1) and a cell source s (volume-weighted mean zero, so
+// the all-Neumann problem is compatible) the projected field has D(ε u) = -s to the Poisson tolerance, measured as
+// for the plain projection above.
+TEST(Projection, WithAFaceFractionTheVolumeAveragedFluxMeetsTheSource) {
+  const flow::StaggeredLayout layout(PETSC_COMM_SELF, stretched_box());
+  flow::Projection projection(layout);
+  Vec u = nullptr, fraction = nullptr, weighted = nullptr, phi = nullptr, div = nullptr, source = nullptr;
+  for (Vec* v : {&u, &fraction, &weighted}) DMCreateGlobalVector(layout.face_dm(), v);
+  for (Vec* v : {&phi, &div, &source}) DMCreateGlobalVector(layout.cell_dm(), v);
+  fill_faces(layout, u, false, [](int d, double x, double y, double z) { return std::sin(3 * x + d) * std::cos(2 * y - z) + 0.3 * d; });
+  fill_faces(layout, fraction, true, [](int, double x, double y, double z) { return 0.75 + 0.25 * std::sin(2 * x) * std::cos(3 * y + z); });
+  {
+    double weighted_sum = 0.0, volume = 0.0;
+    const flow::StagArrayWrite s(layout.cell_dm(), source);
+    flow::for_each_owned_cell(layout, [&](const flow::Index3& c) {
+      const double value = 0.2 * std::cos(1.5 * layout.centre(0, c[0])) * std::sin(layout.centre(1, c[1]) + 1.0);
+      s.get()[c[2]][c[1]][c[0]][layout.cell_slot()] = value;
+      weighted_sum += value * layout.cell_volume(c[0], c[1], c[2]);
+      volume += layout.cell_volume(c[0], c[1], c[2]);
+    });
+    flow::for_each_owned_cell(layout, [&](const flow::Index3& c) { s.get()[c[2]][c[1]][c[0]][layout.cell_slot()] -= weighted_sum / volume; });
+  }
+  projection.set_face_fraction(fraction);
+  auto balance = [&] {  // || D(ε u) + s ||_2
+    VecPointwiseMult(weighted, fraction, u);
+    projection.operators().divergence(weighted, div);
+    VecAXPY(div, 1.0, source);
+    PetscReal norm = 0.0;
+    VecNorm(div, NORM_2, &norm);
+    return norm;
+  };
+  const double before = balance();
+  const auto stats = projection.project(u, phi, source);
+  const double after = balance();
+  std::printf("||D(eps u) + s|| before %.3e after %.3e (%d iterations)\n", before, after, int(stats.iterations));
+  double v_min = 1e300, v_max = 0.0;
+  flow::for_each_owned_cell(layout, [&](const flow::Index3& c) {
+    v_min = std::min(v_min, layout.cell_volume(c[0], c[1], c[2])), v_max = std::max(v_max, layout.cell_volume(c[0], c[1], c[2]));
+  });
+  EXPECT_LT(after, (v_max / v_min) * 1e-8 * before);
+  EXPECT_GT(stats.reason, 0);
+  for (Vec* v : {&u, &fraction, &weighted, &phi, &div, &source}) VecDestroy(v);
 }

@@ -5,6 +5,9 @@
 /// tolerance. Normal velocities on the domain boundary are left as given (the caller makes their net
 /// flux vanish, or the Poisson problem is incompatible), hence Neumann pressure there; where p = 0 on a face
 /// (a pressure outlet) the projection corrects the normal velocity too and takes the flux imbalance.
+/// With a face fraction ε (volume-averaged flow, continuity d ε/dt + div(ε u) = 0; Anderson & Jackson 1967, model
+/// A): solve D ε G phi = D(ε u) + s (s a cell source, e.g. (ε^(n+1) - ε^n)/dt), then u <- u - G phi, so that
+/// D(ε u) = -s to the Poisson tolerance.
 #include <petscdmstag.h>
 
 #include "clumpflow/flow/mac_operators.hpp"
@@ -21,8 +24,13 @@ class Projection {
   Projection(const Projection&) = delete;
   Projection& operator=(const Projection&) = delete;
 
-  /// Makes `faces` discretely divergence-free; `phi` receives the potential (for the pressure update).
-  PoissonSolveStats project(Vec faces, Vec phi);
+  /// Makes `faces` discretely divergence-free (D(ε u) = -source with a face fraction; no source: nullptr);
+  /// `phi` receives the potential (for the pressure update).
+  PoissonSolveStats project(Vec faces, Vec phi, Vec cell_source = nullptr);
+
+  /// Sets the face fraction ε (a face-DM vector, copied; the Poisson operator becomes D ε G,
+  /// PressurePoisson::set_face_coefficient, which throws on ε not finite and > 0). Collective.
+  void set_face_fraction(Vec face_fraction);
 
   [[nodiscard]] const MacOperators& operators() const { return operators_; }
   [[nodiscard]] PressurePoisson& poisson() { return poisson_; }
@@ -33,6 +41,8 @@ class Projection {
   PressurePoisson poisson_;
   Vec divergence_ = nullptr;
   Vec gradient_ = nullptr;
+  Vec fraction_ = nullptr;  ///< ε on the faces (null: constant coefficient 1)
+  Vec weighted_ = nullptr;  ///< ε u
 };
 
 }  // namespace clumpflow::flow
