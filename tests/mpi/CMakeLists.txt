@@ -4,9 +4,9 @@ clumpflow_add_mpi_gtest(ibm_mpi_tests ibm_two_ranks mpi 2 300
   SOURCES ibm_ranks_test.cpp
   LIBS clumpflow::ibm)
 
-# The fluid core on two ranks: the variable-coefficient Poisson equation and its multigrid.
+# The fluid core on two ranks: the variable-coefficient Poisson equation and its multigrid, the general boundaries.
 clumpflow_add_mpi_gtest(flow_mpi_tests flow_two_ranks mpi 2 300
-  SOURCES flow_ranks_test.cpp
+  SOURCES flow_ranks_test.cpp flow_boundaries_ranks_test.cpp
   LIBS clumpflow::flow)
 
 # `clumpflow ibm` on 1 and 2 ranks gives the same forces (a clump at 30 degrees, coarse grid, 18 steps).

@@ -11,6 +11,7 @@
 #include "clumpflow/flow/fractional_step.hpp"
 #include "clumpflow/flow/mac_operators.hpp"
 #include "flow_test_fields.hpp"
+#include "jet_box.hpp"
 
 using namespace clumpflow;
 using flow::FlowBoundary;
@@ -63,60 +64,11 @@ double poiseuille_error(int cells_across, double ratio) {
   return test::largest_face_deviation(layout, solver.velocity(), exact);
 }
 
-/// A box [-1, 1]^2 x [0, 3], h = 1/8, no-slip walls, a jet through a disc of radius 0.3 in the floor (w = 1, ramped
-/// over 0.2), and the top as `top`.
-struct Jet {
-  static constexpr double kRadius = 0.3, kRamp = 0.2;
-  flow::StaggeredLayout layout;
-  flow::FlowBoundaries boundaries;
-
-  explicit Jet(FlowBoundary top)
-      : layout(PETSC_COMM_SELF,
-               {flow::make_stretched_axis({-1.0, 1.0, -1.0, 1.0, 0.125, 1.0}, "x"), flow::make_stretched_axis({-1.0, 1.0, -1.0, 1.0, 0.125, 1.0}, "y"),
-                flow::make_stretched_axis({0.0, 3.0, 0.0, 3.0, 0.125, 1.0}, "z")},
-               {false, false, false}) {
-    for (auto& axis : boundaries.face)
-      for (auto& side : axis) side.kind = FlowBoundary::no_slip_wall;
-    flow::InletPatch disc;
-    disc.shape = flow::InletPatch::Shape::disc;
-    disc.radius = kRadius;
-    disc.velocity = Eigen::Vector3d(0.0, 0.0, 1.0);
-    disc.ramp_time = kRamp;
-    boundaries.face[2][0].kind = FlowBoundary::velocity_inlet;
-    boundaries.face[2][0].patches = {disc};
-    boundaries.face[2][1].kind = top;
-    boundaries.face[2][1].convection_speed = 1.0;
-  }
-
-  /// Flux through the floor (into the box) and through the top (out of it).
-  [[nodiscard]] std::array<double, 2> fluxes(Vec velocity) const {
-    std::array<double, 2> q{};
-    const flow::StagArrayRead u(layout.face_dm(), velocity);
-    flow::for_each_owned_face(layout, 2, [&](const Index3& f) {
-      const double flux = u.get()[f[2]][f[1]][f[0]][layout.face_slot(2)] * layout.face_area(2, f);
-      if (f[2] == 0) q[0] += flux;
-      if (f[2] == layout.cells(2)) q[1] += flux;
-    });
-    return q;
-  }
-
-  /// The discrete area of the disc: the floor faces whose centres lie inside it, counted here from the grid.
-  [[nodiscard]] double disc_area() const {
-    double area = 0.0;
-    for (PetscInt j = 0; j < layout.cells(1); ++j)
-      for (PetscInt i = 0; i < layout.cells(0); ++i) {
-        const double x = layout.centre(0, i), y = layout.centre(1, j);
-        if (x * x + y * y <= kRadius * kRadius) area += layout.cell_width(0, i) * layout.cell_width(1, j);
-      }
-    return area;
-  }
-};
-
 /// Runs the jet 40 steps (dt = 0.05, CFL 0.4 at the jet speed) and returns the worst |outflow - inflow| / inflow and
 /// the worst |inflow - ramp(t) disc area| / disc area over the steps.
 std::array<double, 2> jet_flux_errors(FlowBoundary top) {
   const TightSolves tight;
-  Jet jet(top);
+  test::JetBox jet(PETSC_COMM_SELF, top);
   const double dt = 0.05;
   flow::FractionalStep solver(jet.layout, 0.01, dt, jet.boundaries);
   const double area = jet.disc_area();
@@ -124,7 +76,7 @@ std::array<double, 2> jet_flux_errors(FlowBoundary top) {
   for (int n = 1; n <= 40; ++n) {
     solver.step();
     const auto q = jet.fluxes(solver.velocity());
-    const double expected_inflow = area * std::min(1.0, n * dt / Jet::kRamp);
+    const double expected_inflow = area * std::min(1.0, n * dt / test::JetBox::kRamp);
     worst[0] = std::max(worst[0], std::abs(q[1] - q[0]) / q[0]);
     worst[1] = std::max(worst[1], std::abs(q[0] - expected_inflow) / area);
   }
@@ -226,5 +178,5 @@ TEST(WallBoundaries, InconsistentBoundariesAreRefusedNamingTheFace) {
   flow::FlowBoundaries still_outflow;
   still_outflow.face[0][1].kind = FlowBoundary::convective_outflow;
   EXPECT_EQ(refusal(still_outflow), "x high: the convective outflow needs a finite convection speed > 0 (got 0)");
-  EXPECT_EQ(refusal(Jet(FlowBoundary::pressure_outlet).boundaries), "accepted");
+  EXPECT_EQ(refusal(test::JetBox(PETSC_COMM_SELF, FlowBoundary::pressure_outlet).boundaries), "accepted");
 }
