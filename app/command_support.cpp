@@ -58,6 +58,21 @@ CLI::Validator finite_number(double minimum) {
       "NUMBER");
 }
 
+namespace {
+std::string& recorded_command_line() {
+  static std::string text;
+  return text;
+}
+}  // namespace
+
+void record_command_line(int argc, char** argv) {
+  std::string& text = recorded_command_line();
+  text = "clumpflow";
+  for (int k = 1; k < argc; ++k) text += std::string(" ") + argv[k];
+}
+
+const std::string& command_line() { return recorded_command_line(); }
+
 void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet) {
   command.add_option("-o,--output", output, "Output folder (default: <scene folder>/<scene name>_output)");
   auto* resume_flag = command.add_flag("--resume", resume, "Continue from checkpoint.h5 in the output folder");

@@ -32,6 +32,10 @@ double require_reynolds(const std::string& option, double value);
 /// and at least `minimum`. A refusal reads "--OPTION: got 'VALUE', expected a finite number[ >= MIN]" (exit 2).
 [[nodiscard]] CLI::Validator finite_number(double minimum = -std::numeric_limits<double>::infinity());
 
+/// The command line as typed ("clumpflow ibm scene.yaml -o out ..."), kept by main for the summaries.
+void record_command_line(int argc, char** argv);
+[[nodiscard]] const std::string& command_line();
+
 /// The options every run command shares (docs/cli.md, "Runs"): -o/--output, --resume and --overwrite (exclusive),
 /// --progress-interval SECONDS and --quiet (exclusive).
 void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet);

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "clumpflow/core/input_error.hpp"
+#include "command_support.hpp"
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
       app::register_study_aoa_sweep(*study),
   };
 
+  app::record_command_line(argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

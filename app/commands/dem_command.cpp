@@ -31,7 +31,7 @@ Command register_dem(CLI::App& app) {
             run.overwrite = options->overwrite;
             run.progress_interval = options->quiet ? 0.0 : options->progress_interval;
             run.version = CLUMPFLOW_VERSION;
-            run.command_line = "clumpflow dem " + options->scene;
+            run.command_line = command_line();
             return dem_run::run_dem(run, std::cout, std::cerr);
           }};
 }

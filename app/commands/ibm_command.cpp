@@ -32,8 +32,7 @@ int run_ibm_command(const IbmCommandOptions& options, const std::vector<std::str
   ibm::IbmRunOptions run;
   run.output_directory = options.output.empty() ? default_run_folder(options.scene) : std::filesystem::path(options.output);
   run.version = CLUMPFLOW_VERSION;
-  run.command_line = "clumpflow ibm " + options.scene;
-  for (const auto& word : extras) run.command_line += " " + word;
+  run.command_line = command_line();
   run.progress_interval = options.quiet ? 0.0 : options.progress_interval;
   run.resume = options.resume;
   run.overwrite = options.overwrite;

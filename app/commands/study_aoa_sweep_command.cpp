@@ -6,6 +6,7 @@
 
 #include "clumpflow/core/scene_node.hpp"
 #include "clumpflow/studies/aoa_sweep.hpp"
+#include "command_support.hpp"
 #include "commands.hpp"
 #include "clumpflow/core/petsc_session.hpp"
 
@@ -25,8 +26,7 @@ int run_aoa_sweep_command(const AoaSweepOptions& options, const std::vector<std:
   const std::filesystem::path study(options.study);
   run.output_directory = options.output.empty() ? study.parent_path() / (study.stem().string() + "_sweep") : std::filesystem::path(options.output);
   run.version = CLUMPFLOW_VERSION;
-  run.command_line = "clumpflow study aoa-sweep " + options.study;
-  for (const auto& word : extras) run.command_line += " " + word;
+  run.command_line = command_line();
   run.progress_interval = options.quiet ? 0.0 : 5.0;
   const auto progress = studies::run_aoa_sweep(sweep, run);
   int rank = 0;

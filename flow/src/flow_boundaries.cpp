@@ -107,13 +107,18 @@ void FlowBoundaries::validate() const {
       if (b.kind != FlowBoundary::velocity_inlet && !b.patches.empty()) {
         throw std::invalid_argument(fmt::format("{}: only a velocity inlet has patches", name));
       }
+      if (!b.patches.empty() && (b.velocity != Eigen::Vector3d::Zero() || b.ramp_time != 0.0)) {
+        throw std::invalid_argument(fmt::format("{}: an inlet with patches has no uniform velocity or ramp (each patch has its own)", name));
+      }
       for (const InletPatch& patch : b.patches) {
         if (!finite(patch.velocity) || !(std::isfinite(patch.ramp_time) && patch.ramp_time >= 0.0)) {
           throw std::invalid_argument(fmt::format("{}: a patch's velocity and ramp time must be finite (ramp >= 0)", name));
         }
-        const bool empty = patch.shape == InletPatch::Shape::disc
-                               ? !(std::isfinite(patch.radius) && patch.radius > 0.0)
-                               : !(patch.high[0] > patch.low[0] && patch.high[1] > patch.low[1]);
+        const bool disc = patch.shape == InletPatch::Shape::disc;
+        const bool placed = disc ? std::isfinite(patch.centre[0]) && std::isfinite(patch.centre[1])
+                                 : std::isfinite(patch.low[0]) && std::isfinite(patch.low[1]) && std::isfinite(patch.high[0]) && std::isfinite(patch.high[1]);
+        if (!placed) throw std::invalid_argument(fmt::format("{}: a patch's centre and corners must be finite", name));
+        const bool empty = disc ? !(std::isfinite(patch.radius) && patch.radius > 0.0) : !(patch.high[0] > patch.low[0] && patch.high[1] > patch.low[1]);
         if (empty) throw std::invalid_argument(fmt::format("{}: a patch must have a positive size", name));
       }
       inlet = inlet || b.kind == FlowBoundary::velocity_inlet;

@@ -31,6 +31,15 @@ PetscLogEvent log_event(const std::string& name) {
   return event;
 }
 
+// The boundaries, checked before anything is built from them (flow_boundaries.hpp, validate).
+FlowBoundaries validated(const StaggeredLayout& layout, const FlowBoundaries& boundaries) {
+  boundaries.validate();
+  for (int d = 0; d < 3; ++d) {
+    if (boundaries.periodic(d) != layout.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
+  }
+  return boundaries;
+}
+
 double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
   const double smallest = layout.smallest_cell_width();
   return nu * dt / (smallest * smallest);
@@ -39,12 +48,8 @@ double viscous_number(const StaggeredLayout& layout, double nu, double dt) {
 
 FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_viscosity, double time_step,
                                const FlowBoundaries& boundaries, const std::string& prefix)
-    : layout_(layout), boundaries_(boundaries), viscosity_(kinematic_viscosity), dt_(time_step),
+    : layout_(layout), boundaries_(validated(layout, boundaries)), viscosity_(kinematic_viscosity), dt_(time_step),
       projection_(layout, kPoissonTolerance, prefix + "_pressure_", boundaries.pressure_boundaries()) {
-  boundaries_.validate();
-  for (int d = 0; d < 3; ++d) {
-    if (boundaries_.periodic(d) != layout_.periodic(d)) throw std::invalid_argument("periodic flow boundaries need a periodic grid axis, and the reverse");
-  }
   helmholtz_ = assemble_helmholtz(layout_, 0.5 * dt_ * viscosity_, boundaries_);
   CLUMPFLOW_PETSC(KSPCreate(PetscObjectComm(reinterpret_cast<PetscObject>(layout_.face_dm())), &velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetOptionsPrefix(velocity_ksp_, (prefix + "_velocity_").c_str()));
@@ -60,7 +65,7 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
   CLUMPFLOW_PETSC(KSPSetFromOptions(velocity_ksp_));
   CLUMPFLOW_PETSC(KSPSetUp(velocity_ksp_));  // reads every -<prefix>_velocity_ option now
   projection_.poisson().use_solution_as_initial_guess(true);  // phi of the last step is the guess for this one
-  for (Vec* v : {&velocity_, &convection_, &convection_old_, &rhs_, &work_, &pressure_gradient_}) {
+  for (Vec* v : {&velocity_, &convection_, &convection_old_, &rhs_, &pressure_gradient_}) {
     CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
   }
   for (Vec* v : {&pressure_, &phi_}) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.cell_dm(), v));
@@ -73,7 +78,7 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
 FractionalStep::~FractionalStep() {
   KSPDestroy(&velocity_ksp_);
   MatDestroy(&helmholtz_);
-  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &work_, &phi_, &pressure_gradient_}) VecDestroy(v);
+  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &phi_, &pressure_gradient_}) VecDestroy(v);
 }
 
 // (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2

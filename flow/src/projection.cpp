@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "clumpflow/flow/projection.hpp"
 
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
 #include "clumpflow/core/petsc_check.hpp"
 
 namespace clumpflow::flow {
@@ -17,6 +22,13 @@ Projection::~Projection() {
 }
 
 void Projection::set_face_fraction(Vec face_fraction) {
+  // D(ε u) reads ε on every face, the boundary faces too (their flux ε u_n): finite and > 0 everywhere
+  PetscReal smallest = 0.0, largest = 0.0;
+  CLUMPFLOW_PETSC(VecMin(face_fraction, nullptr, &smallest));
+  CLUMPFLOW_PETSC(VecMax(face_fraction, nullptr, &largest));
+  if (!(smallest > 0.0) || !std::isfinite(largest)) {
+    throw std::invalid_argument(fmt::format("face fraction: got values in [{}, {}], expected finite values > 0 on every face", smallest, largest));
+  }
   poisson_.set_face_coefficient(face_fraction);  // refuses a bad fraction before anything here changes
   if (!fraction_) {
     CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &fraction_));

@@ -14,7 +14,6 @@ namespace {
 
 using Index = flow::Index3;
 
-
 }  // namespace
 
 ControlVolumeForce::ControlVolumeForce(const flow::StaggeredLayout& layout, const Eigen::Vector3d& low, const Eigen::Vector3d& high,

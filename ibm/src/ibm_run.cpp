@@ -17,7 +17,6 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/core/progress.hpp"
-#include "clumpflow/core/provenance.hpp"
 #include "clumpflow/core/run_folder.hpp"
 #include "clumpflow/core/run_summary.hpp"
 #include "clumpflow/ibm/body_grid.hpp"
@@ -58,7 +57,7 @@ void refuse_unused_petsc_options() {
   if (count > 0) name = names[0], value = values[0] ? values[0] : "";
   CLUMPFLOW_PETSC(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
   if (!name.empty()) {
-    throw_input_error("command line", "-" + name, value, "a PETSc option this run uses (prefixes ibm_pressure_, ibm_velocity_; see docs/ibm.md)");
+    throw_input_error("command line", "-" + name, value, "a PETSc option this run uses (prefixes ibm_pressure_, ibm_velocity_; see docs/flow.md)");
   }
 }
 
@@ -73,6 +72,31 @@ std::string petsc_options_used() {
 Json estimate_json(const CoefficientEstimate& e) {
   return Json{{"value", e.value}, {"uncertainty", std::isfinite(e.uncertainty) ? Json(e.uncertainty) : Json(nullptr)},
               {"window", {e.window_start, e.window_end}}, {"samples", e.samples}};
+}
+
+/// Runs `work` on rank 0 only (the file system is shared) and makes every rank throw what it threw: an InputError
+/// as an InputError, anything else as std::runtime_error, so no rank is left waiting for the others.
+template <class Work>
+void on_root_for_all(Work&& work) {
+  int failure = 0;  // 0: none, 1: bad input, 2: another error
+  std::string message;
+  if (world_rank() == 0) {
+    try {
+      work();
+    } catch (const InputError& error) {
+      failure = 1, message = error.what();
+    } catch (const std::exception& error) {
+      failure = 2, message = error.what();
+    }
+  }
+  CLUMPFLOW_PETSC(MPI_Bcast(&failure, 1, MPI_INT, 0, PETSC_COMM_WORLD));
+  if (failure == 0) return;
+  int length = static_cast<int>(message.size());
+  CLUMPFLOW_PETSC(MPI_Bcast(&length, 1, MPI_INT, 0, PETSC_COMM_WORLD));
+  message.resize(static_cast<std::size_t>(length));
+  CLUMPFLOW_PETSC(MPI_Bcast(message.data(), length, MPI_CHAR, 0, PETSC_COMM_WORLD));
+  if (failure == 1) throw InputError(message);
+  throw std::runtime_error(message);
 }
 
 /// What a run writes into its folder (run_folder.hpp).
@@ -96,7 +120,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
 
   // --- set-up: everything that can refuse input happens before any output exists ---
   const RunFolder folder(options.output_directory, is_ibm_output);
-  if (!options.resume) folder.check_new_run(options.overwrite);  // a used folder is refused before anything is built
+  if (!options.resume) on_root_for_all([&] { folder.check_new_run(options.overwrite); });  // refused before anything is built
   const auto checkpoint_path = options.output_directory / "checkpoint.h5";
   std::optional<RunCounters> resumed;
   if (options.resume) resumed = checked_resume(scene, checkpoint_path, ranks);
@@ -142,14 +166,8 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   ControlVolumeForce control_volume(layout, body.extent_low - cv_offset, body.extent_high + cv_offset, nu);
   refuse_unused_petsc_options();
 
-  if (root) {  // the folder was checked at the start; now its old run goes (--overwrite) or its temporaries (--resume)
-    if (resumed) {
-      folder.prepare_resume("checkpoint.h5");
-    } else {
-      folder.prepare_new_run(options.overwrite);
-    }
-  }
-  CLUMPFLOW_PETSC(MPI_Barrier(PETSC_COMM_WORLD));
+  // the folder was checked at the start; now its old run goes (--overwrite) or its temporaries (--resume)
+  on_root_for_all([&] { resumed ? folder.prepare_resume("checkpoint.h5") : folder.prepare_new_run(options.overwrite); });
   ForceHistory history(options.output_directory / "forces.csv", root, resumed ? resumed->steps : -1);
   if (root) {
     std::fprintf(stderr,

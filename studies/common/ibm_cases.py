@@ -111,7 +111,7 @@ def run_case(output, name, scene_text, binary=DEFAULT_BINARY, ranks=2, petsc_opt
             f.write(scene_text)
         command = mpiexec_command(ranks) + [binary, "ibm", scene, "-o", folder, "--quiet", *petsc_options]
         resuming = os.path.exists(os.path.join(folder, "checkpoint.h5"))
-        # a case killed part way continues from its checkpoint; one that left no checkpoint (or diverged) starts again
+        # a case killed part way continues from its checkpoint; one that left no checkpoint starts again
         command.append("--resume" if resuming else "--overwrite")
         print("resuming" if resuming else "running", name, flush=True)
         subprocess.run(command, check=False)

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,9 @@ inline double interpolate(const std::vector<std::pair<double, double>>& samples,
 
 /// Ghia's points of one profile ("u_vertical_centreline" or "v_horizontal_centreline") at one Re: (position, velocity).
 inline std::vector<std::pair<double, double>> ghia_profile(double reynolds, const std::string& profile) {
-  std::ifstream in(std::string(CLUMPFLOW_REFERENCE_DATA_DIR) + "/ghia_1982_cavity.csv");
+  const std::string path = std::string(CLUMPFLOW_REFERENCE_DATA_DIR) + "/ghia_1982_cavity.csv";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
   std::vector<std::pair<double, double>> points;
   std::string line;
   std::getline(in, line);  // header
@@ -49,6 +52,7 @@ inline std::vector<std::pair<double, double>> ghia_profile(double reynolds, cons
     if (std::stod(re) == reynolds && name == profile) points.emplace_back(std::stod(position), std::stod(velocity));
   }
   std::sort(points.begin(), points.end());
+  if (points.size() != 17) throw std::runtime_error(path + ": expected Ghia's 17 points of " + profile);  // Tables I and II
   return points;
 }
 

@@ -66,38 +66,43 @@ TEST(MacOperators, DivergenceIsExactForLinearFields) {
   VecDestroy(&cells);
 }
 
-// V (D G p) = -M p for any p: the matrix-free product and the assembled all-Neumann Laplacian agree.
+// V (D G p) = -M p for any p: the matrix-free product and the assembled Laplacian agree, all Neumann and with p = 0 on
+// two faces (pressure outlets: the gradient (0 - p_c)/(w/2) there against the Dirichlet rows of the matrix).
 TEST(MacOperators, DivergenceOfGradientIsTheAssembledLaplacian) {
-  const flow::StaggeredLayout layout(PETSC_COMM_SELF, stretched_box());
-  const flow::MacOperators operators(layout);
-  flow::PressurePoisson poisson(layout, flow::PressureBoundaries{});
-  Vec p = nullptr, g = nullptr, dg = nullptr, mp = nullptr;
-  DMCreateGlobalVector(layout.cell_dm(), &p);
-  DMCreateGlobalVector(layout.face_dm(), &g);
-  DMCreateGlobalVector(layout.cell_dm(), &dg);
-  DMCreateGlobalVector(layout.cell_dm(), &mp);
-  PetscRandom random = nullptr;
-  PetscRandomCreate(PETSC_COMM_SELF, &random);
-  PetscRandomSetSeed(random, 17);
-  PetscRandomSeed(random);
-  VecSetRandom(p, random);
-  operators.gradient(p, g);
-  operators.divergence(g, dg);
-  MatMult(poisson.matrix(), p, mp);
-  {
-    const flow::StagArrayWrite a(layout.cell_dm(), dg);
-    const auto& owned = layout.owned();
-    for (PetscInt k = owned.begin[2]; k < owned.begin[2] + owned.count[2]; ++k)
-      for (PetscInt j = owned.begin[1]; j < owned.begin[1] + owned.count[1]; ++j)
-        for (PetscInt i = owned.begin[0]; i < owned.begin[0] + owned.count[0]; ++i) a.get()[k][j][i][layout.cell_slot()] *= layout.cell_volume(i, j, k);
+  flow::PressureBoundaries outlets;
+  outlets.face[0][1] = outlets.face[2][0] = flow::PressureBoundary::dirichlet_zero;
+  for (const auto& boundaries : {flow::PressureBoundaries{}, outlets}) {
+    const flow::StaggeredLayout layout(PETSC_COMM_SELF, stretched_box());
+    const flow::MacOperators operators(layout, boundaries);
+    flow::PressurePoisson poisson(layout, boundaries);
+    Vec p = nullptr, g = nullptr, dg = nullptr, mp = nullptr;
+    DMCreateGlobalVector(layout.cell_dm(), &p);
+    DMCreateGlobalVector(layout.face_dm(), &g);
+    DMCreateGlobalVector(layout.cell_dm(), &dg);
+    DMCreateGlobalVector(layout.cell_dm(), &mp);
+    PetscRandom random = nullptr;
+    PetscRandomCreate(PETSC_COMM_SELF, &random);
+    PetscRandomSetSeed(random, 17);
+    PetscRandomSeed(random);
+    VecSetRandom(p, random);
+    operators.gradient(p, g);
+    operators.divergence(g, dg);
+    MatMult(poisson.matrix(), p, mp);
+    {
+      const flow::StagArrayWrite a(layout.cell_dm(), dg);
+      const auto& owned = layout.owned();
+      for (PetscInt k = owned.begin[2]; k < owned.begin[2] + owned.count[2]; ++k)
+        for (PetscInt j = owned.begin[1]; j < owned.begin[1] + owned.count[1]; ++j)
+          for (PetscInt i = owned.begin[0]; i < owned.begin[0] + owned.count[0]; ++i) a.get()[k][j][i][layout.cell_slot()] *= layout.cell_volume(i, j, k);
+    }
+    VecAXPY(dg, 1.0, mp);  // V D G p + M p should vanish
+    PetscReal difference = 0.0, scale = 0.0;
+    VecNorm(dg, NORM_INFINITY, &difference);
+    VecNorm(mp, NORM_INFINITY, &scale);
+    EXPECT_LT(difference, 1e-12 * scale) << (boundaries.all_neumann() ? "all Neumann" : "two outlets");
+    PetscRandomDestroy(&random);
+    for (Vec* v : {&p, &g, &dg, &mp}) VecDestroy(v);
   }
-  VecAXPY(dg, 1.0, mp);  // V D G p + M p should vanish
-  PetscReal difference = 0.0, scale = 0.0;
-  VecNorm(dg, NORM_INFINITY, &difference);
-  VecNorm(mp, NORM_INFINITY, &scale);
-  EXPECT_LT(difference, 1e-12 * scale);
-  PetscRandomDestroy(&random);
-  for (Vec* v : {&p, &g, &dg, &mp}) VecDestroy(v);
 }
 
 // After projection the divergence is at the Poisson tolerance: ||V D u||_2 = ||residual||_2 <= rtol ||V D u*||_2.

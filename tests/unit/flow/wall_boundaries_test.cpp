@@ -29,12 +29,14 @@ flow::StaggeredLayout channel(int cells_across, double ratio) {
   return flow::StaggeredLayout(PETSC_COMM_SELF, {along, across, along}, {true, false, true});
 }
 
-flow::FlowBoundaries channel_walls(double lid_speed) {
+/// No-slip walls at y = 0 and 1 moving along x at the given speeds.
+flow::FlowBoundaries channel_walls(double low_speed, double high_speed) {
   flow::FlowBoundaries b;
   b.set_axis(0, FlowBoundary::periodic);
   b.set_axis(2, FlowBoundary::periodic);
   b.face[1][0].kind = b.face[1][1].kind = FlowBoundary::no_slip_wall;
-  b.face[1][1].velocity = Eigen::Vector3d(lid_speed, 0.0, 0.0);
+  b.face[1][0].velocity = Eigen::Vector3d(low_speed, 0.0, 0.0);
+  b.face[1][1].velocity = Eigen::Vector3d(high_speed, 0.0, 0.0);
   return b;
 }
 
@@ -55,7 +57,7 @@ struct TightSolves {
 double poiseuille_error(int cells_across, double ratio) {
   const TightSolves tight;
   const flow::StaggeredLayout layout = channel(cells_across, ratio);
-  flow::FractionalStep solver(layout, 1.0, 0.01, channel_walls(0.0));
+  flow::FractionalStep solver(layout, 1.0, 0.01, channel_walls(0.0, 0.0));
   test::UniformAcceleration drive(layout, 0, 8.0);
   solver.add_source(drive);
   const auto exact = [](int d, const std::array<double, 3>& x) { return d == 0 ? 4.0 * x[1] * (1.0 - x[1]) : 0.0; };
@@ -85,26 +87,48 @@ std::array<double, 2> jet_flux_errors(FlowBoundary top) {
 
 }  // namespace
 
-// Couette flow u = U y (H = 1) is linear: the three-point viscous stencil and the antisymmetric ghost of the moving
-// wall are exact for it on any grid, so the profile must stay what it is to the solver tolerance (1e-12), which
-// checks the moving wall's share of the Crank-Nicolson right-hand side at both time levels.
-TEST(WallBoundaries, CouetteFlowBetweenAMovingAndAFixedWallIsSteadyOnUniformAndStretchedGrids) {
+// Couette flow u = U_0 + (U_1 - U_0) y (H = 1) is linear: the three-point viscous stencil and the antisymmetric ghosts
+// of the moving walls are exact for it on any grid, so the profile must stay what it is to the solver tolerance
+// (1e-12). That checks each wall's share of the Crank-Nicolson right-hand side on both sides (with steady walls the
+// two time levels are not told apart; the ramped inlet of the jet below is the time-dependent case).
+TEST(WallBoundaries, CouetteFlowBetweenMovingWallsIsSteadyOnUniformAndStretchedGrids) {
   const TightSolves tight;
-  for (const double ratio : {1.0, 1.2}) {
-    const flow::StaggeredLayout layout = channel(16, ratio);
-    flow::FractionalStep solver(layout, 0.1, 0.05, channel_walls(1.0));
-    const auto exact = [](int d, const std::array<double, 3>& x) { return d == 0 ? x[1] : 0.0; };
-    test::set_faces(layout, solver.velocity(), exact);
-    for (int n = 0; n < 40; ++n) solver.step();
-    EXPECT_LT(test::largest_face_deviation(layout, solver.velocity(), exact), 1e-10) << "stretching ratio " << ratio;
+  for (const auto& [low, high] : {std::pair{0.0, 1.0}, std::pair{-0.5, 1.0}}) {
+    for (const double ratio : {1.0, 1.2}) {
+      const flow::StaggeredLayout layout = channel(16, ratio);
+      flow::FractionalStep solver(layout, 0.1, 0.05, channel_walls(low, high));
+      const auto exact = [low = low, high = high](int d, const std::array<double, 3>& x) { return d == 0 ? low + (high - low) * x[1] : 0.0; };
+      test::set_faces(layout, solver.velocity(), exact);
+      for (int n = 0; n < 40; ++n) solver.step();
+      EXPECT_LT(test::largest_face_deviation(layout, solver.velocity(), exact), 1e-10) << "walls " << low << ", " << high << ", stretching " << ratio;
+    }
   }
+}
+
+// A uniform stream along -x (inlet on the high side, convective outflow on the low side) is an exact steady solution:
+// the low-side outflow update and the outflow balance keep it to the solver tolerance.
+TEST(WallBoundaries, AStreamTowardsTheLowSideIsSteady) {
+  const TightSolves tight;
+  const auto x = flow::make_stretched_axis({0.0, 2.0, 0.5, 1.5, 0.125, 1.1}, "x");
+  const auto y = flow::make_stretched_axis({-0.5, 0.5, -0.5, 0.5, 0.125, 1.0}, "y");
+  const flow::StaggeredLayout layout(PETSC_COMM_SELF, {x, y, y}, {false, false, false});
+  flow::FlowBoundaries b;
+  b.face[0][1].kind = FlowBoundary::velocity_inlet;
+  b.face[0][1].velocity = Eigen::Vector3d(-1.0, 0.0, 0.0);
+  b.face[0][0].kind = FlowBoundary::convective_outflow;
+  b.face[0][0].convection_speed = 1.0;
+  flow::FractionalStep solver(layout, 0.01, 0.05, b);
+  const auto stream = [](int d, const std::array<double, 3>&) { return d == 0 ? -1.0 : 0.0; };
+  test::set_faces(layout, solver.velocity(), stream);
+  for (int n = 0; n < 20; ++n) solver.step();
+  EXPECT_LT(test::largest_face_deviation(layout, solver.velocity(), stream), 1e-9);
 }
 
 // And from rest it approaches that profile: after t = 10 (the slowest mode decays as exp(-pi^2 nu t) = 5e-5 at nu = 0.1)
 // the error is below 1e-4.
 TEST(WallBoundaries, CouetteFlowFromRestReachesTheLinearProfile) {
   const flow::StaggeredLayout layout = channel(16, 1.0);
-  flow::FractionalStep solver(layout, 0.1, 0.05, channel_walls(1.0));
+  flow::FractionalStep solver(layout, 0.1, 0.05, channel_walls(0.0, 1.0));
   for (int n = 0; n < 200; ++n) solver.step();
   EXPECT_LT(test::largest_face_deviation(layout, solver.velocity(), [](int d, const std::array<double, 3>& x) { return d == 0 ? x[1] : 0.0; }),
             1e-4);
@@ -175,6 +199,12 @@ TEST(WallBoundaries, InconsistentBoundariesAreRefusedNamingTheFace) {
   flow::FlowBoundaries patched_wall;
   patched_wall.face[0][0].patches.emplace_back();
   EXPECT_EQ(refusal(patched_wall), "x low: only a velocity inlet has patches");
+  auto unplaced = test::JetBox(PETSC_COMM_SELF, FlowBoundary::pressure_outlet).boundaries;
+  unplaced.face[2][0].patches[0].centre[1] = std::nan("");
+  EXPECT_EQ(refusal(unplaced), "z low: a patch's centre and corners must be finite");
+  auto doubled = test::JetBox(PETSC_COMM_SELF, FlowBoundary::pressure_outlet).boundaries;
+  doubled.face[2][0].velocity = Eigen::Vector3d(0.0, 0.0, 0.1);
+  EXPECT_EQ(refusal(doubled), "z low: an inlet with patches has no uniform velocity or ramp (each patch has its own)");
   flow::FlowBoundaries still_outflow;
   still_outflow.face[0][1].kind = FlowBoundary::convective_outflow;
   EXPECT_EQ(refusal(still_outflow), "x high: the convective outflow needs a finite convection speed > 0 (got 0)");

@@ -20,7 +20,7 @@ struct RunIdentity {
   std::string command_line;
 };
 
-/// The shared keys, in that order.
+/// The shared keys (an ordered object: a command that writes ordered JSON keeps them first).
 [[nodiscard]] nlohmann::ordered_json run_summary_keys(const RunIdentity& run, const std::string& status, bool resumed, double wall_seconds);
 
 }  // namespace clumpflow

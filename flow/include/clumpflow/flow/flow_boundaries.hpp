@@ -12,7 +12,7 @@
 ///   pressure outlet     p = 0 on the face (Dirichlet in the projection, half a cell from the last centre),
 ///                       zero-gradient normal and tangential velocity before the projection corrects u_n;
 ///   periodic            the layout's axis must be periodic too, both sides of it.
-/// A box of free-slip walls is the default; `stream` gives the IB solver's uniform stream along +x.
+/// A box of free-slip walls is the default; `stream` gives a uniform stream along +x.
 #include <Eigen/Core>
 
 #include <array>
@@ -86,9 +86,10 @@ struct FlowBoundaries {
   /// The pressure Poisson conditions: p = 0 at pressure outlets, no flux elsewhere.
   [[nodiscard]] PressureBoundaries pressure_boundaries() const;
 
-  /// Throws std::invalid_argument naming the face unless: periodic sides come in pairs; velocities, ramps and
-  /// convection speeds are finite (U_c > 0, ramps >= 0, disc radii > 0, rectangles non-empty); a wall's velocity
-  /// is tangential; a box with an inlet has an outflow or a pressure outlet.
+  /// Throws std::invalid_argument naming the face unless: periodic sides come in pairs; velocities, ramps, patch
+  /// positions and convection speeds are finite (U_c > 0, ramps >= 0, disc radii > 0, rectangles non-empty); a
+  /// wall's velocity is tangential; an inlet with patches has no uniform velocity or ramp of its own; a box with an
+  /// inlet has an outflow or a pressure outlet.
   void validate() const;
 };
 

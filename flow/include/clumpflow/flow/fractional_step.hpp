@@ -80,7 +80,7 @@ class FractionalStep {
   Mat helmholtz_ = nullptr;
   KSP velocity_ksp_ = nullptr;
   Vec velocity_ = nullptr, pressure_ = nullptr;
-  Vec convection_ = nullptr, convection_old_ = nullptr, rhs_ = nullptr, work_ = nullptr, phi_ = nullptr, pressure_gradient_ = nullptr;
+  Vec convection_ = nullptr, convection_old_ = nullptr, rhs_ = nullptr, phi_ = nullptr, pressure_gradient_ = nullptr;
   PetscLogStage predict_stage_ = 0, force_stage_ = 0, project_stage_ = 0;
   PetscLogEvent convection_event_ = -1;
 };

@@ -20,7 +20,7 @@ class MacOperators {
 
   /// cells = D faces
   void divergence(Vec faces, Vec cells) const;
-  /// faces = G cells (boundary faces set to 0)
+  /// faces = G cells (boundary faces 0, except where p = 0 on the face: there (0 - p_c)/(w/2) outward)
   void gradient(Vec cells, Vec faces) const;
 
  private:

@@ -58,7 +58,8 @@ class PressurePoisson {
   /// The assembled matrix M = -(V div grad) (symmetric positive semi-definite).
   [[nodiscard]] Mat matrix() const { return matrix_; }
 
-  /// Solves div(grad p) = f for p; `rhs` holds f at the cell centres (it is not modified).
+  /// Solves div(grad p) = f for p (div(ε grad p) = f with a face coefficient); `rhs` holds f at the cell centres
+  /// (it is not modified).
   PoissonSolveStats solve(Vec rhs, Vec solution);
 
   /// Start each solve from the values already in `solution` (the previous step's potential) instead of zero.

@@ -29,7 +29,8 @@ class Projection {
   PoissonSolveStats project(Vec faces, Vec phi, Vec cell_source = nullptr);
 
   /// Sets the face fraction ε (a face-DM vector, copied; the Poisson operator becomes D ε G,
-  /// PressurePoisson::set_face_coefficient, which throws on ε not finite and > 0). Collective.
+  /// PressurePoisson::set_face_coefficient). ε weights the boundary fluxes too, so it must be finite and > 0 on
+  /// every face, boundary faces included (std::invalid_argument otherwise). Collective.
   void set_face_fraction(Vec face_fraction);
 
   [[nodiscard]] const MacOperators& operators() const { return operators_; }

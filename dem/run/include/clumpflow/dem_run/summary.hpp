@@ -25,7 +25,7 @@ struct SummaryInput {
   bool finished = false;                 ///< reached the end time
   std::optional<std::string> failure;    ///< why the run stopped early (non-finite state)
   const std::vector<dem::RateInsertion>* rate_insertions = nullptr;  ///< the scene's, with their counters
-  std::string command_line;              ///< as the user typed it
+  std::string command_line;              ///< as the user typed it (app/command_support.hpp)
   bool resumed = false;                  ///< this session continued a checkpoint
 };
 

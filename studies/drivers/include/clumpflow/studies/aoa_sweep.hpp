@@ -3,7 +3,8 @@
 /// @brief The angle-of-attack sweep (`clumpflow study aoa-sweep STUDY.yaml`): one resolved run per
 /// (Re, angle) of one body, each in its own folder, gathered into one reference table (CSV and HDF5)
 /// with every run's metadata. Resumable: a case whose summary.json says it finished is not run again,
-/// so a killed sweep continues where it stopped (the interrupted case restarts from its beginning).
+/// so a killed sweep continues where it stopped (the interrupted case continues from its last checkpoint; a case
+/// that left none, or diverged, starts again).
 /// Schema: docs/ibm_scene.md, "Sweeps".
 #include <filesystem>
 #include <string>
