@@ -10,6 +10,7 @@ add_subdirectory(dem_run)
 if(NOT CLUMPFLOW_UNIT_TESTS_ONLY)
   add_subdirectory(flow)
   add_subdirectory(ibm)
+  add_subdirectory(unresolved)
 endif()
 # The studies' extrapolation helpers (Python, no build needed).
 add_test(NAME studies_extrapolation COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/test_extrapolation.py)

@@ -1,0 +1,10 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# The unresolved CFD-DEM solver on the fluid core (docs/unresolved.md). First parts: the fluid fraction of the cells
+# and the volume each clump sphere displaces.
+add_library(clumpflow_unresolved
+  src/fluid_fraction.cpp
+  src/displaced_volume.cpp
+)
+add_library(clumpflow::unresolved ALIAS clumpflow_unresolved)
+target_include_directories(clumpflow_unresolved PUBLIC include)
+target_link_libraries(clumpflow_unresolved PUBLIC clumpflow::flow clumpflow::geometry Eigen3::Eigen)
