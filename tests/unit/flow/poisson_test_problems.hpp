@@ -23,6 +23,16 @@ inline double sine_solution(double x, double y, double z) {
   return std::sin(pi * x) * std::sin(pi * y) * std::sin(pi * z);
 }
 
+/// p = 0 on all six faces.
+inline flow::PressureBoundaries all_dirichlet() {
+  flow::PressureBoundaries bc;
+  for (auto& axis : bc.face) axis = {flow::PressureBoundary::dirichlet_zero, flow::PressureBoundary::dirichlet_zero};
+  return bc;
+}
+
+/// The observed order of convergence between two grids, h halved: log2(e_coarse / e_fine).
+inline double order(double coarse_error, double fine_error) { return std::log2(coarse_error / fine_error); }
+
 inline flow::StretchedAxis unit_axis(double spacing, double box_begin = 0.0, double box_end = 1.0, double ratio = 1.0) {
   return flow::make_stretched_axis({0.0, 1.0, box_begin, box_end, spacing, ratio}, "test");
 }

@@ -13,13 +13,10 @@ using namespace clumpflow;
 using clumpflow::test::solve_manufactured;
 using clumpflow::test::unit_axis;
 
+using clumpflow::test::all_dirichlet;
+using clumpflow::test::order;
+
 namespace {
-flow::PressureBoundaries all_dirichlet() {
-  flow::PressureBoundaries bc;
-  for (auto& axis : bc.face) axis = {flow::PressureBoundary::dirichlet_zero, flow::PressureBoundary::dirichlet_zero};
-  return bc;
-}
-double order(double coarse_error, double fine_error) { return std::log2(coarse_error / fine_error); }
 void print_orders(const char* name, const std::vector<double>& errors) {
   std::printf("%s: max errors %.3e %.3e %.3e, observed orders %.2f %.2f\n", name, errors[0], errors[1], errors[2], order(errors[0], errors[1]),
               order(errors[1], errors[2]));

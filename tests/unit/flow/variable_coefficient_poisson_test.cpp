@@ -19,15 +19,12 @@
 using namespace clumpflow;
 using test::VariableCoefficientResult;
 
+using clumpflow::test::all_dirichlet;
+using clumpflow::test::order;
+
 namespace {
 
-flow::PressureBoundaries all_dirichlet() {
-  flow::PressureBoundaries bc;
-  for (auto& axis : bc.face) axis = {flow::PressureBoundary::dirichlet_zero, flow::PressureBoundary::dirichlet_zero};
-  return bc;
-}
 
-double order(double coarse_error, double fine_error) { return std::log2(coarse_error / fine_error); }
 
 constexpr std::array<int, 3> kCells = {16, 32, 64};
 
