@@ -65,17 +65,10 @@ double FlowBoundaries::prescribed(int axis, int side, int component, const std::
   return 0.0;  // between patches: a wall at rest
 }
 
-bool FlowBoundaries::has_pressure_outlet() const {
+bool FlowBoundaries::has(FlowBoundary kind) const {
   for (int axis = 0; axis < 3; ++axis)
     for (int s = 0; s < 2; ++s)
-      if (at(axis, s) == FlowBoundary::pressure_outlet) return true;
-  return false;
-}
-
-bool FlowBoundaries::has_convective_outflow() const {
-  for (int axis = 0; axis < 3; ++axis)
-    for (int s = 0; s < 2; ++s)
-      if (at(axis, s) == FlowBoundary::convective_outflow) return true;
+      if (at(axis, s) == kind) return true;
   return false;
 }
 
@@ -124,7 +117,7 @@ void FlowBoundaries::validate() const {
       inlet = inlet || b.kind == FlowBoundary::velocity_inlet;
     }
   }
-  if (inlet && !has_convective_outflow() && !has_pressure_outlet()) {
+  if (inlet && !has(FlowBoundary::convective_outflow) && !has(FlowBoundary::pressure_outlet)) {
     throw std::invalid_argument("an inlet needs a convective outflow or a pressure outlet");
   }
 }

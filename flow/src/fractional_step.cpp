@@ -161,7 +161,7 @@ void FractionalStep::set_boundary_rows(Vec rhs) const {
 
 // The net inflow through the box, spread uniformly over the convective outflows (none when a pressure outlet exists)
 void FractionalStep::balance_outflow(Vec velocity) const {
-  if (boundaries_.has_pressure_outlet() || !boundaries_.has_convective_outflow()) return;
+  if (boundaries_.has(FlowBoundary::pressure_outlet) || !boundaries_.has(FlowBoundary::convective_outflow)) return;
   std::array<double, 3> sums{};  // inflow flux, outflow flux, outflow area
   {
     const StagArrayRead array(layout_.face_dm(), velocity);

@@ -16,6 +16,7 @@
 
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
+#include "clumpflow/core/on_root.hpp"
 #include "clumpflow/core/progress.hpp"
 #include "clumpflow/core/run_folder.hpp"
 #include "clumpflow/core/run_summary.hpp"
@@ -74,31 +75,6 @@ Json estimate_json(const CoefficientEstimate& e) {
               {"window", {e.window_start, e.window_end}}, {"samples", e.samples}};
 }
 
-/// Runs `work` on rank 0 only (the file system is shared) and makes every rank throw what it threw: an InputError
-/// as an InputError, anything else as std::runtime_error, so no rank is left waiting for the others.
-template <class Work>
-void on_root_for_all(Work&& work) {
-  int failure = 0;  // 0: none, 1: bad input, 2: another error
-  std::string message;
-  if (world_rank() == 0) {
-    try {
-      work();
-    } catch (const InputError& error) {
-      failure = 1, message = error.what();
-    } catch (const std::exception& error) {
-      failure = 2, message = error.what();
-    }
-  }
-  CLUMPFLOW_PETSC(MPI_Bcast(&failure, 1, MPI_INT, 0, PETSC_COMM_WORLD));
-  if (failure == 0) return;
-  int length = static_cast<int>(message.size());
-  CLUMPFLOW_PETSC(MPI_Bcast(&length, 1, MPI_INT, 0, PETSC_COMM_WORLD));
-  message.resize(static_cast<std::size_t>(length));
-  CLUMPFLOW_PETSC(MPI_Bcast(message.data(), length, MPI_CHAR, 0, PETSC_COMM_WORLD));
-  if (failure == 1) throw InputError(message);
-  throw std::runtime_error(message);
-}
-
 /// What a run writes into its folder (run_folder.hpp).
 bool is_ibm_output(std::string_view name) {
   return name == "checkpoint.h5" || name == "summary.json" || name == "forces.csv" || name == "fields.h5" || name == "fields.xdmf";
@@ -120,7 +96,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
 
   // --- set-up: everything that can refuse input happens before any output exists ---
   const RunFolder folder(options.output_directory, is_ibm_output);
-  if (!options.resume) on_root_for_all([&] { folder.check_new_run(options.overwrite); });  // refused before anything is built
+  if (!options.resume) on_root_for_all(PETSC_COMM_WORLD, [&] { folder.check_new_run(options.overwrite); });  // refused before anything is built
   const auto checkpoint_path = options.output_directory / "checkpoint.h5";
   std::optional<RunCounters> resumed;
   if (options.resume) resumed = checked_resume(scene, checkpoint_path, ranks);
@@ -167,7 +143,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   refuse_unused_petsc_options();
 
   // the folder was checked at the start; now its old run goes (--overwrite) or its temporaries (--resume)
-  on_root_for_all([&] { resumed ? folder.prepare_resume("checkpoint.h5") : folder.prepare_new_run(options.overwrite); });
+  on_root_for_all(PETSC_COMM_WORLD, [&] { resumed ? folder.prepare_resume("checkpoint.h5") : folder.prepare_new_run(options.overwrite); });
   ForceHistory history(options.output_directory / "forces.csv", root, resumed ? resumed->steps : -1);
   if (root) {
     std::fprintf(stderr,

@@ -9,16 +9,6 @@
 #include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::ibm {
-namespace {
-
-/// Cell of `axis` containing x.
-PetscInt containing_cell(const flow::StretchedAxis& axis, double x) {
-  const auto it = std::upper_bound(axis.faces.begin(), axis.faces.end(), x);
-  return static_cast<PetscInt>(std::distance(axis.faces.begin(), it)) - 1;
-}
-
-}  // namespace
-
 MarkerTransfer::MarkerTransfer(const flow::StaggeredLayout& layout, const std::vector<geometry::SurfaceMarker>& all_markers) : layout_(layout) {
   h_ = layout_.axis(0).uniform_spacing;
   for (int a = 1; a < 3; ++a) {
@@ -36,7 +26,7 @@ MarkerTransfer::MarkerTransfer(const flow::StaggeredLayout& layout, const std::v
       if (!(x >= low && x <= high)) {
         throw std::invalid_argument("immersed-boundary marker outside the uniform grid box (less than two cells from its edge)");
       }
-      const PetscInt cell = containing_cell(axis, x);
+      const auto cell = static_cast<PetscInt>(axis.cell_at(x));
       const auto ua = static_cast<std::size_t>(a);
       if (cell < owned.begin[ua] || cell >= owned.begin[ua] + owned.count[ua]) mine = false;
     }
@@ -54,7 +44,7 @@ void MarkerTransfer::for_each_support_face(int d, const Eigen::Vector3d& positio
   for (int a = 0; a < 3; ++a) {
     const auto& axis = layout_.axis(a);
     const auto ua = static_cast<std::size_t>(a);
-    const PetscInt cell = containing_cell(axis, position[a]);
+    const auto cell = static_cast<PetscInt>(axis.cell_at(position[a]));
     first[ua] = cell - 2;
     for (PetscInt k = 0; k < 5; ++k) {
       const auto index = static_cast<std::size_t>(first[ua] + k);

@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <stdexcept>
 
 #include "clumpflow/core/petsc_check.hpp"
@@ -11,19 +10,6 @@
 #include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::unresolved {
-namespace {
-
-/// The cell of axis a holding x (faces half-open: [face_m, face_m+1), the last cell closed), or nullopt outside.
-std::optional<PetscInt> cell_along(const flow::StretchedAxis& axis, double x) {
-  const auto& faces = axis.faces;
-  if (!(x >= faces.front() && x <= faces.back())) return std::nullopt;
-  const auto upper = std::upper_bound(faces.begin(), faces.end(), x);
-  const auto cell = static_cast<PetscInt>(upper - faces.begin()) - 1;
-  return std::min<PetscInt>(cell, static_cast<PetscInt>(faces.size()) - 2);
-}
-
-}  // namespace
-
 const std::vector<Eigen::Vector3d>& divided_offsets() {
   static const std::vector<Eigen::Vector3d> offsets = [] {
     std::vector<Eigen::Vector3d> points;
@@ -56,12 +42,12 @@ FluidFractionReport FluidFraction::compute(const std::vector<DisplacingSphere>& 
       std::array<PetscInt, 3> cell{};
       bool inside = true, mine = true;
       for (int a = 0; a < 3; ++a) {
-        const auto m = cell_along(layout_.axis(a), point[a]);
-        if (!m) {
+        const flow::StretchedAxis& axis = layout_.axis(a);
+        if (!axis.contains(point[a])) {
           inside = false;
           break;
         }
-        cell[static_cast<std::size_t>(a)] = *m - owned.begin[static_cast<std::size_t>(a)];
+        cell[static_cast<std::size_t>(a)] = static_cast<PetscInt>(axis.cell_at(point[a])) - owned.begin[static_cast<std::size_t>(a)];
         mine = mine && cell[static_cast<std::size_t>(a)] >= 0 && cell[static_cast<std::size_t>(a)] < count[static_cast<std::size_t>(a)];
       }
       const double part = share * sphere.volume;

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/fractional_step.hpp"
-#include "clumpflow/flow/stag_arrays.hpp"
+#include "clumpflow/flow/mac_operators.hpp"
+#include "flow_test_fields.hpp"
 
 using namespace clumpflow;
 using flow::Index3;
@@ -21,31 +21,9 @@ std::array<flow::StretchedAxis, 3> channel_box() {
   return {x, y, y};
 }
 
-/// Sets every owned face to value(d, x, y, z) (positions of the face centres).
-template <class Value>
-void set_faces(const flow::StaggeredLayout& layout, Vec velocity, Value&& value) {
-  const flow::StagArrayWrite a(layout.face_dm(), velocity);
-  for (int d = 0; d < 3; ++d)
-    flow::for_each_owned_face(layout, d, [&](const Index3& f) {
-      std::array<double, 3> x{};
-      for (int b = 0; b < 3; ++b) {
-        const auto m = std::size_t(f[std::size_t(b)]);
-        x[std::size_t(b)] = b == d ? layout.axis(b).faces[m] : layout.axis(b).centre(m);
-      }
-      a.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] = value(d, x[0], x[1], x[2]);
-    });
-}
-
 /// Max |u - U|, |v|, |w| over all faces.
 double deviation_from_stream(const flow::StaggeredLayout& layout, Vec velocity, double speed) {
-  double worst = 0.0;
-  const flow::StagArrayRead a(layout.face_dm(), velocity);
-  for (int d = 0; d < 3; ++d)
-    flow::for_each_owned_face(layout, d, [&](const Index3& f) {
-      const double v = a.get()[f[2]][f[1]][f[0]][layout.face_slot(d)];
-      worst = std::max(worst, std::abs(d == 0 ? v - speed : v));
-    });
-  return worst;
+  return test::largest_face_deviation(layout, velocity, [speed](int d, const std::array<double, 3>&) { return d == 0 ? speed : 0.0; });
 }
 
 }  // namespace
@@ -53,7 +31,7 @@ double deviation_from_stream(const flow::StaggeredLayout& layout, Vec velocity, 
 TEST(StreamBoundaries, UniformStreamIsSteady) {
   const flow::StaggeredLayout layout(PETSC_COMM_SELF, channel_box());
   flow::FractionalStep solver(layout, 0.01, 0.05, flow::FlowBoundaries::stream(1.0));
-  set_faces(layout, solver.velocity(), [](int d, double, double, double) { return d == 0 ? 1.0 : 0.0; });
+  test::set_faces(layout, solver.velocity(), [](int d, const std::array<double, 3>&) { return d == 0 ? 1.0 : 0.0; });
   for (int n = 0; n < 20; ++n) solver.step();
   EXPECT_LT(deviation_from_stream(layout, solver.velocity(), 1.0), 1e-9);
 }
@@ -66,7 +44,8 @@ TEST(StreamBoundaries, ViscousStepStableFarBeyondTheExplicitLimit) {
   const flow::StaggeredLayout layout(PETSC_COMM_SELF, channel_box());
   flow::FractionalStep solver(layout, 10.0, 0.05, flow::FlowBoundaries::stream(1.0));
   const double pi = std::numbers::pi;
-  set_faces(layout, solver.velocity(), [&](int d, double x, double y, double z) {
+  test::set_faces(layout, solver.velocity(), [&](int d, const std::array<double, 3>& at) {
+    const double x = at[0], y = at[1], z = at[2];
     const double bump = std::exp(-(x - 1) * (x - 1) - y * y - z * z);
     return d == 0 ? 1.0 + 0.2 * bump : d == 1 ? 0.1 * bump * std::sin(pi * z) : 0.0;
   });

@@ -13,6 +13,7 @@
 #include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/fractional_step.hpp"
 #include "clumpflow/flow/stag_arrays.hpp"
+#include "flow_test_fields.hpp"
 
 using namespace clumpflow;
 using flow::Index3;
@@ -36,15 +37,6 @@ struct Vortex {
   [[nodiscard]] std::array<bool, 3> periodic() const { return {false, p == 1, p == 1}; }
 };
 
-std::array<double, 3> face_position(const flow::StaggeredLayout& layout, int d, const Index3& f) {
-  std::array<double, 3> x{};
-  for (int a = 0; a < 3; ++a) {
-    const PetscInt m = f[static_cast<std::size_t>(a)];
-    x[static_cast<std::size_t>(a)] = a == d ? layout.face_position(a, m) : layout.centre(a, m);
-  }
-  return x;
-}
-
 /// Max error of the face velocity against the exact vortex after `steps` steps of size dt.
 double taylor_green_error(const Vortex& vortex, const std::array<flow::StretchedAxis, 3>& axes, double nu, double dt, int steps,
                           double* divergence = nullptr) {
@@ -56,7 +48,7 @@ double taylor_green_error(const Vortex& vortex, const std::array<flow::Stretched
     const flow::StagArrayWrite u(layout.face_dm(), solver.velocity());
     for (int d = 0; d < 3; ++d) {
       flow::for_each_owned_face(layout, d, [&](const Index3& f) {
-        u.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] = vortex.velocity(d, face_position(layout, d, f), 1.0);
+        u.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] = vortex.velocity(d, test::face_point(layout, d, f), 1.0);
       });
     }
     const flow::StagArrayWrite p(layout.cell_dm(), solver.pressure());
@@ -72,7 +64,7 @@ double taylor_green_error(const Vortex& vortex, const std::array<flow::Stretched
     const flow::StagArrayRead u(layout.face_dm(), solver.velocity());
     for (int d = 0; d < 3; ++d) {
       flow::for_each_owned_face(layout, d, [&](const Index3& f) {
-        const double exact = vortex.velocity(d, face_position(layout, d, f), decay);
+        const double exact = vortex.velocity(d, test::face_point(layout, d, f), decay);
         error = std::max(error, std::abs(u.get()[f[2]][f[1]][f[0]][layout.face_slot(d)] - exact));
       });
     }

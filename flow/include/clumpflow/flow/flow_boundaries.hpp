@@ -81,8 +81,8 @@ struct FlowBoundaries {
   /// Whether that prescribed velocity can be non-zero anywhere on the side (false: skip the inhomogeneous terms).
   [[nodiscard]] bool prescribes_motion(int axis, int side, int component) const;
 
-  [[nodiscard]] bool has_pressure_outlet() const;
-  [[nodiscard]] bool has_convective_outflow() const;
+  /// Whether any side is of this kind.
+  [[nodiscard]] bool has(FlowBoundary kind) const;
   /// The pressure Poisson conditions: p = 0 at pressure outlets, no flux elsewhere.
   [[nodiscard]] PressureBoundaries pressure_boundaries() const;
 

@@ -4,6 +4,7 @@
 /// bed), geometrically stretched cells outside it up to the domain ends (as PetIBM's
 /// "stretched" grid segments). The stretching ratio actually used on each side is solved so the cells
 /// end exactly on the domain boundary, and never exceeds the requested ratio.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,13 @@ struct StretchedAxis {
   [[nodiscard]] std::size_t cell_count() const { return faces.size() - 1; }
   [[nodiscard]] double width(std::size_t cell) const { return faces[cell + 1] - faces[cell]; }
   [[nodiscard]] double centre(std::size_t cell) const { return 0.5 * (faces[cell] + faces[cell + 1]); }
+  /// Whether x lies in the domain [faces.front(), faces.back()] (false for NaN).
+  [[nodiscard]] bool contains(double x) const { return x >= faces.front() && x <= faces.back(); }
+  /// The cell holding x, which must lie in the domain: faces[m] <= x < faces[m + 1], the last cell closed.
+  [[nodiscard]] std::size_t cell_at(double x) const {
+    const auto upper = std::upper_bound(faces.begin(), faces.end(), x);
+    return std::min(static_cast<std::size_t>(upper - faces.begin()) - 1, cell_count() - 1);
+  }
 };
 
 /// Builds the axis; throws InputError (naming `source`, e.g. "scene.yaml:domain.x") on an inconsistent spec.
