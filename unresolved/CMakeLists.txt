@@ -2,8 +2,11 @@
 # The unresolved CFD-DEM solver on the fluid core (docs/unresolved.md). First parts: the fluid fraction of the cells
 # and the volume each clump sphere displaces.
 add_library(clumpflow_unresolved
+  src/sphere_cell_map.cpp
   src/fluid_fraction.cpp
   src/displaced_volume.cpp
+  src/face_cell_transfer.cpp
+  src/momentum_exchange.cpp
 )
 add_library(clumpflow::unresolved ALIAS clumpflow_unresolved)
 target_include_directories(clumpflow_unresolved PUBLIC include)

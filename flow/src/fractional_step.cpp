@@ -78,7 +78,21 @@ FractionalStep::FractionalStep(const StaggeredLayout& layout, double kinematic_v
 FractionalStep::~FractionalStep() {
   KSPDestroy(&velocity_ksp_);
   MatDestroy(&helmholtz_);
-  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &phi_, &pressure_gradient_}) VecDestroy(v);
+  for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &phi_, &pressure_gradient_, &face_fraction_,
+                 &continuity_source_}) VecDestroy(v);
+}
+
+void FractionalStep::set_fluid_fraction(Vec face_fraction, PressureForm form, Vec continuity_source) {
+  projection_.set_face_fraction(face_fraction, form);  // checks ε > 0 and the form first
+  pressure_form_ = form;
+  if (!face_fraction_) CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &face_fraction_));
+  CLUMPFLOW_PETSC(VecCopy(face_fraction, face_fraction_));
+  if (!continuity_source) {
+    VecDestroy(&continuity_source_);
+    return;
+  }
+  if (!continuity_source_) CLUMPFLOW_PETSC(VecDuplicate(continuity_source, &continuity_source_));
+  CLUMPFLOW_PETSC(VecCopy(continuity_source, continuity_source_));
 }
 
 // (I - a L) u* = 2 u^n - (I - a L) u^n - dt [3/2 N^n - 1/2 N^(n-1) + G p^n],  a = dt nu / 2
@@ -92,6 +106,9 @@ void FractionalStep::predict(StepStats& stats) {
   CLUMPFLOW_PETSC(VecAXPBY(rhs_, 2.0, -1.0, velocity_));                   // 2 u - A u
   CLUMPFLOW_PETSC(VecAXPBYPCZ(rhs_, -1.5 * dt_, 0.5 * dt_, 1.0, convection_, convection_old_));  // - dt (3/2 N - 1/2 N_old)
   projection_.operators().gradient(pressure_, pressure_gradient_);
+  if (face_fraction_ && pressure_form_ == PressureForm::plain) {
+    CLUMPFLOW_PETSC(VecPointwiseDivide(pressure_gradient_, pressure_gradient_, face_fraction_));  // model B: G p / ε
+  }
   CLUMPFLOW_PETSC(VecAXPY(rhs_, -dt_, pressure_gradient_));                // - dt G p
   for (MomentumSource* source : sources_) source->add_to_rhs(rhs_, dt_, time_);  // + dt f
   set_boundary_rows(rhs_);
@@ -186,7 +203,7 @@ void FractionalStep::balance_outflow(Vec velocity) const {
 
 void FractionalStep::project_and_correct(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(project_stage_));
-  const PoissonSolveStats poisson = projection_.project(velocity_, phi_);  // u = u* - G phi
+  const PoissonSolveStats poisson = projection_.project(velocity_, phi_, continuity_source_);  // u = u* - G phi (/ ε)
   stats.pressure_iterations = poisson.iterations;
   stats.pressure_reason = poisson.reason;
   CLUMPFLOW_PETSC(VecAXPY(pressure_, 1.0 / dt_, phi_));                        // p += phi / dt

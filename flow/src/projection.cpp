@@ -21,7 +21,7 @@ Projection::~Projection() {
   for (Vec* v : {&divergence_, &gradient_, &fraction_, &weighted_}) VecDestroy(v);
 }
 
-void Projection::set_face_fraction(Vec face_fraction) {
+void Projection::set_face_fraction(Vec face_fraction, PressureForm form) {
   // D(ε u) reads ε on every face, the boundary faces too (their flux ε u_n): finite and > 0 everywhere
   PetscReal smallest = 0.0, largest = 0.0;
   CLUMPFLOW_PETSC(VecMin(face_fraction, nullptr, &smallest));
@@ -29,7 +29,9 @@ void Projection::set_face_fraction(Vec face_fraction) {
   if (!(smallest > 0.0) || !std::isfinite(largest)) {
     throw std::invalid_argument(fmt::format("face fraction: got values in [{}, {}], expected finite values > 0 on every face", smallest, largest));
   }
-  poisson_.set_face_coefficient(face_fraction);  // refuses a bad fraction before anything here changes
+  if (fraction_ && form != form_) throw std::invalid_argument("face fraction: the pressure form cannot change once set");
+  if (form == PressureForm::fraction_weighted) poisson_.set_face_coefficient(face_fraction);  // refuses a bad fraction first
+  form_ = form;
   if (!fraction_) {
     CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &fraction_));
     CLUMPFLOW_PETSC(VecDuplicate(face_fraction, &weighted_));
@@ -45,9 +47,10 @@ PoissonSolveStats Projection::project(Vec faces, Vec phi, Vec cell_source) {
     operators_.divergence(faces, divergence_);  // D u*
   }
   if (cell_source) CLUMPFLOW_PETSC(VecAXPY(divergence_, 1.0, cell_source));  // + s
-  const PoissonSolveStats stats = poisson_.solve(divergence_, phi);  // D ε G phi = D(ε u*) + s
+  const PoissonSolveStats stats = poisson_.solve(divergence_, phi);  // D ε G phi (or D G phi) = D(ε u*) + s
   operators_.gradient(phi, gradient_);                   // G phi
-  CLUMPFLOW_PETSC(VecAXPY(faces, -1.0, gradient_));      // u = u* - G phi
+  if (fraction_ && form_ == PressureForm::plain) CLUMPFLOW_PETSC(VecPointwiseDivide(gradient_, gradient_, fraction_));  // G phi / ε
+  CLUMPFLOW_PETSC(VecAXPY(faces, -1.0, gradient_));      // u = u* - G phi (/ ε)
   return stats;
 }
 

@@ -10,16 +10,6 @@
 #include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::unresolved {
-const std::vector<Eigen::Vector3d>& divided_offsets() {
-  static const std::vector<Eigen::Vector3d> offsets = [] {
-    std::vector<Eigen::Vector3d> points;
-    for (int k = -1; k <= 1; ++k)
-      for (int j = -1; j <= 1; ++j)
-        for (int i = -1; i <= 1; ++i) points.emplace_back(0.5 * i, 0.5 * j, 0.5 * k);  // |p| <= sqrt(3)/2 < 1
-    return points;
-  }();
-  return offsets;
-}
 
 FluidFraction::FluidFraction(const flow::StaggeredLayout& layout, VoidageMethod method, double minimum_fraction)
     : layout_(layout), method_(method), minimum_(minimum_fraction) {
@@ -27,39 +17,37 @@ FluidFraction::FluidFraction(const flow::StaggeredLayout& layout, VoidageMethod 
 }
 
 FluidFractionReport FluidFraction::compute(const std::vector<DisplacingSphere>& spheres, Vec fraction) const {
-  FluidFractionReport report;
-  const auto& owned = layout_.owned();
-  const std::array<PetscInt, 3> count = owned.count;
-  std::vector<double> solid(static_cast<std::size_t>(count[0] * count[1] * count[2]), 0.0);  // Σ w V per owned cell
-  int rank = 0;
-  CLUMPFLOW_PETSC(MPI_Comm_rank(PetscObjectComm(reinterpret_cast<PetscObject>(fraction)), &rank));
-  const std::vector<Eigen::Vector3d> centre_only = {Eigen::Vector3d::Zero()};
-  const auto& offsets = method_ == VoidageMethod::divided ? divided_offsets() : centre_only;
-  const double share = 1.0 / static_cast<double>(offsets.size());
+  std::vector<Eigen::Vector3d> centres;
+  std::vector<double> radii, volumes;
   for (const DisplacingSphere& sphere : spheres) {
-    for (const Eigen::Vector3d& offset : offsets) {
-      const Eigen::Vector3d point = sphere.centre + sphere.radius * offset;
-      std::array<PetscInt, 3> cell{};
-      bool inside = true, mine = true;
-      for (int a = 0; a < 3; ++a) {
-        const flow::StretchedAxis& axis = layout_.axis(a);
-        if (!axis.contains(point[a])) {
-          inside = false;
-          break;
-        }
-        cell[static_cast<std::size_t>(a)] = static_cast<PetscInt>(axis.cell_at(point[a])) - owned.begin[static_cast<std::size_t>(a)];
-        mine = mine && cell[static_cast<std::size_t>(a)] >= 0 && cell[static_cast<std::size_t>(a)] < count[static_cast<std::size_t>(a)];
-      }
-      const double part = share * sphere.volume;
-      if (!inside) {
-        if (rank == 0) report.outside_volume += part;
-        continue;
-      }
-      if (!mine) continue;
-      solid[static_cast<std::size_t>(cell[0] + count[0] * (cell[1] + count[1] * cell[2]))] += part;
+    centres.push_back(sphere.centre);
+    radii.push_back(sphere.radius);
+    volumes.push_back(sphere.volume);
+  }
+  SphereCellMap map(layout_, method_);
+  map.build(centres, radii);
+  return compute(map, volumes, fraction);
+}
+
+FluidFractionReport FluidFraction::compute(const SphereCellMap& map, std::span<const double> volumes, Vec fraction) const {
+  if (map.method() != method_ || &map.layout() != &layout_ || volumes.size() != map.sphere_count()) {
+    throw std::invalid_argument("fluid fraction: the footprints belong to another layout, method or set of spheres");
+  }
+  FluidFractionReport report;
+  int rank = 0;
+  MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(fraction));
+  CLUMPFLOW_PETSC(MPI_Comm_rank(comm, &rank));
+  std::vector<double> solid(map.owned_cell_count(), 0.0);  // Σ w V per owned cell
+  for (std::size_t s = 0; s < map.sphere_count(); ++s) {
+    for (const CellShare& share : map.shares(s)) {
+      const double part = share.weight * volumes[s];
+      solid[share.cell] += part;
       report.displaced_volume += part;
     }
+    if (rank == 0) report.outside_volume += map.outside_weight(s) * volumes[s];
   }
+  const auto& owned = layout_.owned();
+  const auto& count = owned.count;
   {
     const flow::StagArrayWrite out(layout_.cell_dm(), fraction);
     flow::for_each_owned_cell(layout_, [&](const flow::Index3& c) {
@@ -70,7 +58,6 @@ FluidFractionReport FluidFraction::compute(const std::vector<DisplacingSphere>& 
       out.get()[c[2]][c[1]][c[0]][layout_.cell_slot()] = std::max(epsilon, minimum_);
     });
   }
-  MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(fraction));
   std::array<double, 2> sums = {report.displaced_volume, report.outside_volume};
   CLUMPFLOW_PETSC(MPI_Allreduce(MPI_IN_PLACE, sums.data(), 2, MPI_DOUBLE, MPI_SUM, comm));
   report.displaced_volume = sums[0], report.outside_volume = sums[1];

@@ -133,8 +133,10 @@ TEST(Projection, MakesARandomFieldDivergenceFree) {
 
 // Volume-averaged continuity: with a face fraction ε (0.5 ... 1) and a cell source s (volume-weighted mean zero, so
 // the all-Neumann problem is compatible) the projected field has D(ε u) = -s to the Poisson tolerance, measured as
-// for the plain projection above.
-TEST(Projection, WithAFaceFractionTheVolumeAveragedFluxMeetsTheSource) {
+// for the plain projection above. Both pressure forms (model A: D ε G phi, u -= G phi; model B: D G phi, u -= G phi / ε);
+// in model B's form ε (u* - u) is the gradient G phi of the returned potential, to round-off.
+namespace {
+void check_volume_averaged_projection(flow::PressureForm form) {
   const flow::StaggeredLayout layout(PETSC_COMM_SELF, stretched_box());
   flow::Projection projection(layout);
   Vec u = nullptr, fraction = nullptr, weighted = nullptr, phi = nullptr, div = nullptr, source = nullptr;
@@ -153,7 +155,11 @@ TEST(Projection, WithAFaceFractionTheVolumeAveragedFluxMeetsTheSource) {
     });
     flow::for_each_owned_cell(layout, [&](const flow::Index3& c) { s.get()[c[2]][c[1]][c[0]][layout.cell_slot()] -= weighted_sum / volume; });
   }
-  projection.set_face_fraction(fraction);
+  projection.set_face_fraction(fraction, form);
+  Vec start = nullptr, gradient = nullptr;
+  VecDuplicate(u, &start);
+  VecDuplicate(u, &gradient);
+  VecCopy(u, start);
   auto balance = [&] {  // || D(ε u) + s ||_2
     VecPointwiseMult(weighted, fraction, u);
     projection.operators().divergence(weighted, div);
@@ -172,5 +178,21 @@ TEST(Projection, WithAFaceFractionTheVolumeAveragedFluxMeetsTheSource) {
   });
   EXPECT_LT(after, (v_max / v_min) * 1e-8 * before);
   EXPECT_GT(stats.reason, 0);
-  for (Vec* v : {&u, &fraction, &weighted, &phi, &div, &source}) VecDestroy(v);
+  if (form == flow::PressureForm::plain) {  // ε (u* - u) - G phi = 0 on every face
+    VecAXPY(start, -1.0, u);
+    VecPointwiseMult(start, start, fraction);
+    projection.operators().gradient(phi, gradient);
+    VecAXPY(start, -1.0, gradient);
+    PetscReal residual = 0.0, scale = 0.0;
+    VecNorm(start, NORM_INFINITY, &residual);
+    VecNorm(gradient, NORM_INFINITY, &scale);
+    EXPECT_LT(residual, 1e-13 * scale);
+    EXPECT_THROW(projection.set_face_fraction(fraction, flow::PressureForm::fraction_weighted), std::invalid_argument);
+  }
+  for (Vec* v : {&u, &fraction, &weighted, &phi, &div, &source, &start, &gradient}) VecDestroy(v);
 }
+}  // namespace
+
+TEST(Projection, WithAFaceFractionTheVolumeAveragedFluxMeetsTheSource) { check_volume_averaged_projection(flow::PressureForm::fraction_weighted); }
+
+TEST(Projection, InModelBFormTheVolumeAveragedFluxMeetsTheSource) { check_volume_averaged_projection(flow::PressureForm::plain); }

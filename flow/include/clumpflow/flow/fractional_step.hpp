@@ -8,6 +8,9 @@
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
+/// Volume-averaged flow (set_fluid_fraction; docs/unresolved.md): with a face fraction ε and a continuity source s
+/// = (ε^(n+1) - ε^n)/dt the projection enforces D(ε u^(n+1)) = -s; in model B's form the pressure gradient of the
+/// prediction and of the correction is divided by ε (projection.hpp, PressureForm).
 /// Boundary faces take their new values before the solve (flow_boundaries.hpp: inlets their velocity at t^(n+1),
 /// walls 0, a convective outflow by the first-order upwind update u_b -= U_c dt (u_b - u_b-1)/dx, a pressure outlet
 /// the last interior value); without a pressure outlet the convective outflows are then shifted uniformly so the
@@ -50,6 +53,10 @@ class FractionalStep {
   /// Adds a momentum source (kept by the caller, alive while this steps); sources act in the order added.
   void add_source(MomentumSource& source) { sources_.push_back(&source); }
 
+  /// Volume-averaged flow for the next step: the face fraction ε^(n+1) (face DM, > 0 everywhere), how the pressure
+  /// gradient enters, and the cell source s = (ε^(n+1) - ε^n)/dt of continuity (nullptr: none). Copied. Collective.
+  void set_fluid_fraction(Vec face_fraction, PressureForm form, Vec continuity_source);
+
   StepStats step();
   [[nodiscard]] double time() const { return time_; }
 
@@ -76,6 +83,9 @@ class FractionalStep {
   double time_ = 0.0;
   bool first_step_ = true;
   std::vector<MomentumSource*> sources_;
+  Vec face_fraction_ = nullptr;       ///< ε on the faces (volume-averaged flow), or null
+  Vec continuity_source_ = nullptr;   ///< (ε^(n+1) - ε^n)/dt per cell, or null
+  PressureForm pressure_form_ = PressureForm::fraction_weighted;
   Projection projection_;
   Mat helmholtz_ = nullptr;
   KSP velocity_ksp_ = nullptr;

@@ -7,13 +7,20 @@
 /// (a pressure outlet) the projection corrects the normal velocity too and takes the flux imbalance.
 /// With a face fraction ε (volume-averaged flow, continuity d ε/dt + div(ε u) = 0; Anderson & Jackson 1967, model
 /// A): solve D ε G phi = D(ε u) + s (s a cell source, e.g. (ε^(n+1) - ε^n)/dt), then u <- u - G phi, so that
-/// D(ε u) = -s to the Poisson tolerance.
+/// D(ε u) = -s to the Poisson tolerance. In model B's form (the momentum has -∇p, not -ε∇p; Zhou et al. 2010 set I)
+/// the correction is u <- u - G phi / ε, so the operator is the constant-coefficient D G: solve D G phi = D(ε u) + s.
 #include <petscdmstag.h>
 
 #include "clumpflow/flow/mac_operators.hpp"
 #include "clumpflow/flow/pressure_poisson.hpp"
 
 namespace clumpflow::flow {
+
+/// How a face fraction ε enters the projection (volume-averaged momentum, docs/unresolved.md).
+enum class PressureForm {
+  fraction_weighted,  ///< model A, -ε∇p in the momentum: D ε G phi = D(ε u*) + s, u = u* - G phi
+  plain,              ///< model B, -∇p in the momentum:  D G phi = D(ε u*) + s,  u = u* - G phi / ε
+};
 
 class Projection {
  public:
@@ -30,8 +37,10 @@ class Projection {
 
   /// Sets the face fraction ε (a face-DM vector, copied; the Poisson operator becomes D ε G,
   /// PressurePoisson::set_face_coefficient). ε weights the boundary fluxes too, so it must be finite and > 0 on
-  /// every face, boundary faces included (std::invalid_argument otherwise). Collective.
-  void set_face_fraction(Vec face_fraction);
+  /// every face, boundary faces included (std::invalid_argument otherwise). With PressureForm::plain the Poisson
+  /// operator keeps its constant coefficient and the correction divides by ε; the form cannot change once set
+  /// (std::invalid_argument). Collective.
+  void set_face_fraction(Vec face_fraction, PressureForm form = PressureForm::fraction_weighted);
 
   [[nodiscard]] const MacOperators& operators() const { return operators_; }
   [[nodiscard]] PressurePoisson& poisson() { return poisson_; }
@@ -44,6 +53,7 @@ class Projection {
   Vec gradient_ = nullptr;
   Vec fraction_ = nullptr;  ///< ε on the faces (null: constant coefficient 1)
   Vec weighted_ = nullptr;  ///< ε u
+  PressureForm form_ = PressureForm::fraction_weighted;
 };
 
 }  // namespace clumpflow::flow

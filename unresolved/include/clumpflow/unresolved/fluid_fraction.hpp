@@ -16,9 +16,11 @@
 #include <Eigen/Core>
 #include <petscvec.h>
 
+#include <span>
 #include <vector>
 
 #include "clumpflow/flow/staggered_layout.hpp"
+#include "clumpflow/unresolved/sphere_cell_map.hpp"
 
 namespace clumpflow::unresolved {
 
@@ -29,17 +31,12 @@ struct DisplacingSphere {
   double volume = 0.0;                               ///< m^3: what it displaces (displaced_volume.hpp)
 };
 
-enum class VoidageMethod { centre, divided };
-
 struct FluidFractionReport {
   double displaced_volume = 0.0;  ///< Σ w V_s deposited into cells, all ranks, m^3
   double outside_volume = 0.0;    ///< the parts whose points lie outside the domain, m^3 (counted on rank 0)
   long floored_cells = 0;         ///< cells where ε_min bit, all ranks
   double smallest_fraction = 1.0; ///< min ε before the floor, all ranks
 };
-
-/// The offsets (in sphere radii) and the weight of each part of the divided method.
-[[nodiscard]] const std::vector<Eigen::Vector3d>& divided_offsets();
 
 class FluidFraction {
  public:
@@ -48,6 +45,8 @@ class FluidFraction {
 
   /// Writes ε into `fraction` (a vector of the layout's cell DM). Collective.
   FluidFractionReport compute(const std::vector<DisplacingSphere>& spheres, Vec fraction) const;
+  /// The same from footprints already built (sphere_cell_map.hpp, this layout and method); volumes[s] = V_s.
+  FluidFractionReport compute(const SphereCellMap& map, std::span<const double> volumes, Vec fraction) const;
 
  private:
   const flow::StaggeredLayout& layout_;
