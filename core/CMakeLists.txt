@@ -4,6 +4,7 @@ add_library(clumpflow_core
   src/number_parsing.cpp
   src/atomic_file.cpp
   src/scene_node.cpp
+  src/yaml_json.cpp
   src/yaml_loading.cpp
   src/xdmf.cpp
   src/progress.cpp

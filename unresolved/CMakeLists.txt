@@ -1,10 +1,18 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The unresolved CFD-DEM solver on the fluid core (docs/unresolved.md). First parts: the fluid fraction of the cells
-# and the volume each clump sphere displaces.
+# and the volume each clump sphere displaces, and the scene of a run (docs/unresolved_scene.md).
 add_library(clumpflow_unresolved
   src/fluid_fraction.cpp
   src/displaced_volume.cpp
+  src/scene_support.cpp
+  src/read_grid.cpp
+  src/read_boundaries.cpp
+  src/read_coupling.cpp
+  src/read_probes.cpp
+  src/read_output.cpp
+  src/read_unresolved_scene.cpp
 )
 add_library(clumpflow::unresolved ALIAS clumpflow_unresolved)
 target_include_directories(clumpflow_unresolved PUBLIC include)
-target_link_libraries(clumpflow_unresolved PUBLIC clumpflow::flow clumpflow::geometry Eigen3::Eigen)
+target_link_libraries(clumpflow_unresolved PUBLIC clumpflow::flow clumpflow::geometry clumpflow::dem_scene clumpflow::drag
+  Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt)

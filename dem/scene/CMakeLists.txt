@@ -3,7 +3,6 @@
 # Depends on the engine and core only (no PETSc, no HDF5).
 add_library(clumpflow_dem_scene
   src/located_at.cpp
-  src/to_json.cpp
   src/read_materials.cpp
   src/read_templates.cpp
   src/axis_readers.cpp

@@ -2,17 +2,19 @@
 // read_scene: the top-level blocks in dependency order (docs/dem_scene.md).
 #include <fmt/format.h>
 
+#include "clumpflow/core/yaml_json.hpp"
 #include "readers.hpp"
 
 namespace clumpflow::dem_scene {
 
-Scene read_scene(const std::filesystem::path& file) {
-  const SceneNode root = SceneNode::load_file(file);
+Scene read_scene(const std::filesystem::path& file) { return read_scene(SceneNode::load_file(file)); }
+
+Scene read_scene(const SceneNode& root) {
   root.allow_only({"materials", "material_pairs", "templates", "walls", "insertion", "gravity", "contact", "time"});
   Scene scene;
-  scene.file = file;
+  scene.file = root.source();
   scene.file_text = root.document_text();
-  scene.echo = detail::to_json(root.yaml());
+  scene.echo = yaml_to_json(root.yaml());
   detail::read_materials(root.required("materials"), scene.materials);
   if (const auto pairs = root.optional("material_pairs")) detail::read_material_pairs(*pairs, scene.materials);
   detail::read_templates(root.required("templates"), scene);

@@ -38,7 +38,4 @@ void read_contact(const SceneNode& contact, dem::EngineSettings& settings);
 /// The time: block; needs the templates and walls for the Rayleigh/Hertz times.
 void read_run_control(const SceneNode& time, Scene& scene);
 
-/// The YAML node as JSON: numbers as numbers, true/false as booleans, other scalars as strings.
-[[nodiscard]] nlohmann::json to_json(const YAML::Node& node);
-
 }  // namespace clumpflow::dem_scene::detail

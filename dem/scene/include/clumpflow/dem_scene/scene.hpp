@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "clumpflow/core/scene_node.hpp"
 #include "clumpflow/dem/engine.hpp"
 #include "clumpflow/dem/insertion.hpp"
 #include "clumpflow/dem/material.hpp"
@@ -66,6 +67,12 @@ struct Scene {
 /// Reads and checks the whole scene, including the time step against the engine's limits
 /// (dem::check_time_step, refused unless `time.force: true`). Throws InputError.
 [[nodiscard]] Scene read_scene(const std::filesystem::path& file);
+
+/// The same from a block already parsed: the root of a `clumpflow dem` scene file, or the `dem:` block of a
+/// CFD-DEM scene (docs/unresolved_scene.md), whose messages then name `dem.materials...`. Relative paths (clump
+/// and mesh files) are relative to the folder of the file the block was read from. `file` is the block's source,
+/// `file_text` that whole file's text, `echo` the block alone.
+[[nodiscard]] Scene read_scene(const SceneNode& block);
 
 /// The engine with the scene's materials, templates and walls, and no particles.
 [[nodiscard]] dem::Engine build_empty_engine(const Scene& scene);

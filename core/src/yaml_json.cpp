@@ -1,19 +1,20 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// The scene echo: YAML as JSON for summary.json and the resume fingerprint.
+// The scene echo: YAML as JSON for summary.json and the resume fingerprints (dem, unresolved).
+#include "clumpflow/core/yaml_json.hpp"
+
 #include "clumpflow/core/number_parsing.hpp"
-#include "readers.hpp"
 
-namespace clumpflow::dem_scene::detail {
+namespace clumpflow {
 
-nlohmann::json to_json(const YAML::Node& node) {
+nlohmann::json yaml_to_json(const YAML::Node& node) {
   if (node.IsMap()) {
     nlohmann::json object = nlohmann::json::object();
-    for (const auto& entry : node) object[entry.first.as<std::string>()] = to_json(entry.second);
+    for (const auto& entry : node) object[entry.first.as<std::string>()] = yaml_to_json(entry.second);
     return object;
   }
   if (node.IsSequence()) {
     nlohmann::json array = nlohmann::json::array();
-    for (const auto& item : node) array.push_back(to_json(item));
+    for (const auto& item : node) array.push_back(yaml_to_json(item));
     return array;
   }
   if (node.IsScalar()) {
@@ -26,4 +27,4 @@ nlohmann::json to_json(const YAML::Node& node) {
   return nullptr;
 }
 
-}  // namespace clumpflow::dem_scene::detail
+}  // namespace clumpflow

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// @brief The scene of a CFD-DEM run (`clumpflow unresolved SCENE.yaml`, docs/unresolved_scene.md): the fluid, the
+/// grid and its boundaries, the DEM (the `dem:` block, the schema of a `clumpflow dem` scene read by the same code),
+/// the coupling (momentum model, drag law, fluid fraction, sub-stepping), probes and output. Read strictly: every bad
+/// key or value is refused with "file:line:col (key.path): got 'v', expected ..." (InputError), and every check is made
+/// before anything is written (the reader writes nothing). SI units.
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "clumpflow/core/scene_node.hpp"
+#include "clumpflow/dem_scene/scene.hpp"
+#include "clumpflow/drag/voidage.hpp"
+#include "clumpflow/drag/weight_coefficients.hpp"
+#include "clumpflow/flow/flow_boundaries.hpp"
+#include "clumpflow/flow/stretched_grid.hpp"
+#include "clumpflow/unresolved/fluid_fraction.hpp"
+
+namespace clumpflow::unresolved {
+
+/// The volume-averaged momentum equation (docs/conventions.md §8; CFDEMcoupling's modelType "A" and "B"):
+///   A: ∂(εu)/∂t + ∇·(εuu) = −ε∇p + ∇·(ετ) + εg − F_pf (per unit fluid density), each particle feeling −V_p∇p
+///      besides the drag (Lohse & Palzer 2019 Eq. 5);
+///   B: −∇p instead of −ε∇p, the drag entering as F / ε.
+enum class MomentumModel { A, B };
+
+/// The drag of one clump:
+///   lohse_palzer       the clump model, a partial force per sphere (drag/clump_drag.hpp, W from the direction table);
+///   holzer_sommerfeld  c_D(Re, sphericity, crosswise sphericity) of the whole clump (drag/holzer_sommerfeld.hpp);
+///   schiller_naumann   the sphere law on the clump's volume-equivalent sphere;
+///   di_felice          Dallavalle × ε^(2−χ) (Di Felice 1994) on the volume-equivalent sphere;
+///   gidaspow           Ergun (ε ≤ 0.8) / Wen–Yu (ε > 0.8) (Gidaspow 1994) on the volume-equivalent sphere.
+enum class DragLaw { lohse_palzer, holzer_sommerfeld, schiller_naumann, di_felice, gidaspow };
+
+/// "A", "B".
+[[nodiscard]] std::string_view momentum_model_name(MomentumModel model);
+/// The scene's spelling: "lohse-palzer", "holzer-sommerfeld", "schiller-naumann", "di-felice", "gidaspow".
+[[nodiscard]] std::string_view drag_law_name(DragLaw law);
+/// "centre", "divided".
+[[nodiscard]] std::string_view voidage_method_name(VoidageMethod method);
+
+struct FluidSpec {
+  double density = 0.0;            ///< ρ_f, kg/m³
+  double dynamic_viscosity = 0.0;  ///< μ, Pa s
+  [[nodiscard]] double kinematic_viscosity() const { return dynamic_viscosity / density; }  ///< ν = μ/ρ, m²/s
+};
+
+struct DragSpec {
+  DragLaw law = DragLaw::lohse_palzer;
+  /// Di Felice's factor ε^(2−χ) (or ε^(1−χ), `convention`) on a single-particle law (lohse-palzer, holzer-sommerfeld,
+  /// schiller-naumann); always true for di-felice (the factor is the law), false for gidaspow (its ε dependence is
+  /// Ergun's and Wen–Yu's own).
+  bool voidage_correction = true;
+  drag::VoidageConvention convention = drag::VoidageConvention::di_felice_1994;
+  /// lohse-palzer only: a WeightCoefficients YAML file (keys A..P); none: Table 1 of Lohse & Palzer 2019.
+  std::optional<std::filesystem::path> coefficients;
+  drag::WeightCoefficients weights = drag::WeightCoefficients::table1();  ///< the file's values (read and checked), or Table 1
+  int direction_table_cells = 8;  ///< lohse-palzer only: cells per cube face of each template's direction table
+};
+
+struct VoidageSpec {
+  VoidageMethod method = VoidageMethod::divided;
+  double minimum = 0.1;  ///< ε_min in (0, 1)
+};
+
+struct CouplingSpec {
+  MomentumModel model = MomentumModel::A;
+  DragSpec drag;
+  VoidageSpec voidage;
+  int interval = 10;           ///< DEM steps per fluid step
+  bool implicit_drag = true;   ///< the drag in the fluid momentum semi-implicit (false: explicit)
+  double fluid_time_step = 0.0;     ///< s, interval × the DEM step
+  std::uint64_t fluid_steps = 0;    ///< ceil(DEM steps / interval): the run ends at the first fluid step at or after dem time.end
+};
+
+/// The mean pressures over two planes normal to `axis`, for the pressure drop p(low) − p(high) across a bed.
+struct PressureDropProbe {
+  int axis = 2;        ///< 0, 1, 2 for x, y, z
+  double low = 0.0;    ///< m, the lower plane
+  double high = 0.0;   ///< m, the upper plane (low < high, both in the grid)
+};
+
+/// The bed height along `axis`: the highest particle surface (in the run: also the ε-profile height).
+struct BedHeightProbe {
+  int axis = 2;
+};
+
+struct ProbeSpec {
+  std::optional<PressureDropProbe> pressure_drop;
+  std::optional<BedHeightProbe> bed_height;
+};
+
+struct OutputSpec {
+  double field_interval = 0.0;                ///< s between HDF5/XDMF field outputs (0: only at the end)
+  double probe_interval = 0.0;                ///< s between probe CSV rows (default: the DEM block's time.output_interval)
+  std::optional<double> average_start;        ///< s, start of time averaging (none: no averages)
+  std::uint64_t fluid_steps_per_field_output = 0;  ///< round(field_interval / fluid dt) >= 1, or 0 (only at the end)
+  std::uint64_t fluid_steps_per_probe_row = 1;     ///< round(probe_interval / fluid dt) >= 1
+  std::uint64_t fluid_steps_per_checkpoint = 1;    ///< the DEM block's checkpoint interval in whole fluid steps (>= 1)
+};
+
+struct UnresolvedScene {
+  std::filesystem::path file;
+  std::string file_text;  ///< the scene file's text, hashed into summary.json's provenance
+  nlohmann::json echo;    ///< the whole scene file as JSON (inputs echoed into summary.json)
+  FluidSpec fluid;
+  std::array<flow::StretchedAxis, 3> axes;  ///< x, y, z
+  std::array<bool, 3> periodic{};           ///< per axis; a periodic axis has FlowBoundary::periodic on both sides
+  flow::FlowBoundaries boundaries;          ///< validated (FlowBoundaries::validate)
+  dem_scene::Scene dem;  ///< the `dem:` block: its gravity is the fluid's too; its time.step is the DEM step, its
+                         ///< time.end, output_interval and checkpoint_interval the run's
+  CouplingSpec coupling;
+  ProbeSpec probes;
+  OutputSpec output;
+};
+
+/// Reads and checks the whole scene file (including the DEM block's time step against the engine's limits and the
+/// coefficient file, if any). Throws InputError.
+[[nodiscard]] UnresolvedScene read_unresolved_scene(const std::filesystem::path& file);
+
+/// The same from a parsed root (SceneNode::load_file or load_text; relative paths are relative to its file's folder).
+[[nodiscard]] UnresolvedScene read_unresolved_scene(const SceneNode& root);
+
+}  // namespace clumpflow::unresolved

@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// coupling: the momentum model, DEM steps per fluid step, the drag law and its options, the fluid-fraction method.
+// Every template of a DEM scene is a clump (a sphere is a clump of one), so each law applies to each of them: the
+// clump model and Hölzer–Sommerfeld read the clump's shape, the others its volume-equivalent sphere.
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "scene_readers.hpp"
+
+namespace clumpflow::unresolved::detail {
+namespace {
+
+constexpr long long kMaxInterval = 1000000;
+constexpr long long kMaxDirectionTableCells = 64;
+
+DragLaw read_law(const SceneNode& node) {
+  const std::string law = node.as_choice({"lohse-palzer", "holzer-sommerfeld", "schiller-naumann", "di-felice", "gidaspow"});
+  return law == "lohse-palzer"        ? DragLaw::lohse_palzer
+         : law == "holzer-sommerfeld" ? DragLaw::holzer_sommerfeld
+         : law == "schiller-naumann"  ? DragLaw::schiller_naumann
+         : law == "di-felice"         ? DragLaw::di_felice
+                                      : DragLaw::gidaspow;
+}
+
+void read_drag(const SceneNode& node, DragSpec& drag) {
+  node.allow_only({"law", "voidage_correction", "convention", "coefficients", "direction_table_cells"});
+  drag.law = read_law(node.required("law"));
+  const std::string_view name = drag_law_name(drag.law);
+  if (drag.law != DragLaw::lohse_palzer) {
+    for (const char* key : {"coefficients", "direction_table_cells"})
+      if (const auto given = node.optional(key)) given->fail(fmt::format("no '{}' with law {} (only lohse-palzer reads it)", key, name));
+  }
+  if (drag.law == DragLaw::gidaspow) {
+    for (const char* key : {"voidage_correction", "convention"})
+      if (const auto given = node.optional(key))
+        given->fail(fmt::format("no '{}' with law gidaspow (its dependence on ε is Ergun's and Wen-Yu's own)", key));
+    drag.voidage_correction = false;
+  } else if (drag.law == DragLaw::di_felice) {
+    if (const auto given = node.optional("voidage_correction"); given && !given->as_bool())
+      given->fail("true or nothing (di-felice is Dallavalle's drag times Di Felice's voidage factor)");
+    drag.voidage_correction = true;
+  } else {
+    drag.voidage_correction = node.bool_or("voidage_correction", true);
+  }
+  if (const auto convention = node.optional("convention")) {
+    if (!drag.voidage_correction) convention->fail("no 'convention' with voidage_correction: false");
+    drag.convention = convention->as_choice({"di_felice_1994", "lohse_palzer_paper"}) == "di_felice_1994"
+                          ? drag::VoidageConvention::di_felice_1994
+                          : drag::VoidageConvention::lohse_palzer_paper;
+  }
+  if (const auto coefficients = node.optional("coefficients")) {
+    drag.coefficients = coefficients->as_path();
+    located_at(*coefficients, [&] { drag.weights = drag::load_weight_coefficients(*drag.coefficients); });
+  }
+  if (const auto cells = node.optional("direction_table_cells")) {
+    const long long count = cells->as_integer_at_least(1);
+    if (count > kMaxDirectionTableCells) cells->fail(fmt::format("at most {} cells per cube face", kMaxDirectionTableCells));
+    drag.direction_table_cells = static_cast<int>(count);
+  }
+}
+
+void read_voidage(const SceneNode& node, VoidageSpec& voidage) {
+  node.allow_only({"method", "minimum"});
+  if (const auto method = node.optional("method"))
+    voidage.method = method->as_choice({"centre", "divided"}) == "centre" ? VoidageMethod::centre : VoidageMethod::divided;
+  if (const auto minimum = node.optional("minimum")) {
+    voidage.minimum = minimum->as_number();
+    if (!(voidage.minimum > 0.0 && voidage.minimum < 1.0)) minimum->fail("a fluid-fraction floor in (0, 1)");
+  }
+}
+
+}  // namespace
+
+void read_coupling(const SceneNode& coupling, UnresolvedScene& scene) {
+  coupling.allow_only({"model", "interval", "implicit_drag", "drag", "voidage"});
+  CouplingSpec& spec = scene.coupling;
+  if (const auto model = coupling.optional("model"))
+    spec.model = model->as_choice({"A", "B"}) == "A" ? MomentumModel::A : MomentumModel::B;
+  const std::uint64_t dem_steps = scene.dem.run.total_steps;
+  const auto interval = coupling.optional("interval");
+  if (interval) {
+    const long long steps = interval->as_integer_at_least(1);
+    if (steps > kMaxInterval) interval->fail(fmt::format("at most {} DEM steps per fluid step", kMaxInterval));
+    spec.interval = static_cast<int>(steps);
+  }
+  if (static_cast<std::uint64_t>(spec.interval) > dem_steps)
+    (interval ? *interval : coupling)
+        .fail(fmt::format("{}at most the run's {} DEM steps (dem.time.end / dem.time.step) per fluid step",
+                          interval ? "" : "an interval (default 10) of ", dem_steps));
+  spec.implicit_drag = coupling.bool_or("implicit_drag", true);
+  read_drag(coupling.required("drag"), spec.drag);
+  if (const auto voidage = coupling.optional("voidage")) read_voidage(*voidage, spec.voidage);
+  spec.fluid_time_step = static_cast<double>(spec.interval) * scene.dem.run.time_step;
+  const auto per_fluid_step = static_cast<std::uint64_t>(spec.interval);
+  spec.fluid_steps = (dem_steps + per_fluid_step - 1) / per_fluid_step;
+}
+
+}  // namespace clumpflow::unresolved::detail
