@@ -22,3 +22,7 @@ target_link_libraries(dem_contact_resolution_benchmark PRIVATE clumpflow::option
 # The cost of re-setting the pressure Poisson face coefficient every time step (docs/flow.md, "Variable coefficient").
 add_executable(variable_coefficient_poisson_benchmark variable_coefficient_poisson_benchmark.cpp)
 target_link_libraries(variable_coefficient_poisson_benchmark PRIVATE clumpflow::options clumpflow::flow)
+
+# The coupling's drag coefficient per sphere, every law on 1000 tori (docs/unresolved.md, "Drag per sphere").
+add_executable(particle_drag_benchmark particle_drag_benchmark.cpp)
+target_link_libraries(particle_drag_benchmark PRIVATE clumpflow::options clumpflow::unresolved clumpflow::dem_engine fmt::fmt)

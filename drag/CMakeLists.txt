@@ -17,6 +17,7 @@ add_library(clumpflow_drag
   src/weighting_factor.cpp
   src/fluid.cpp
   src/voidage.cpp
+  src/gidaspow.cpp
   src/partial_force.cpp
   src/clump_drag.cpp
   src/clump_drag_coefficient.cpp

@@ -1,4 +1,4 @@
 # SPDX-License-Identifier: BSD-3-Clause
 clumpflow_add_gtest(unresolved_unit_tests unit PETSC_MAIN
-  SOURCES fluid_fraction_test.cpp
-  LIBS clumpflow::unresolved clumpflow::geometry)
+  SOURCES fluid_fraction_test.cpp particle_drag_test.cpp
+  LIBS clumpflow::unresolved clumpflow::geometry clumpflow::drag clumpflow::dem_engine)

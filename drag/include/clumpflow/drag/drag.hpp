@@ -5,6 +5,7 @@
 #include "clumpflow/drag/clump_drag.hpp"
 #include "clumpflow/drag/fluid.hpp"
 #include "clumpflow/drag/ganser.hpp"
+#include "clumpflow/drag/gidaspow.hpp"
 #include "clumpflow/drag/haider_levenspiel.hpp"
 #include "clumpflow/drag/holzer_sommerfeld.hpp"
 #include "clumpflow/drag/registry.hpp"
