@@ -1,12 +1,16 @@
 # SPDX-License-Identifier: BSD-3-Clause
-# The unresolved CFD-DEM solver on the fluid core (docs/unresolved.md). First parts: the fluid fraction of the cells
-# and the volume each clump sphere displaces, and the scene of a run (docs/unresolved_scene.md).
+# The unresolved CFD-DEM solver on the fluid core (docs/unresolved.md): the fluid fraction of the cells, the volume
+# each clump sphere displaces, the drag coefficient of every sphere of a DEM engine's clumps, the coupling and the
+# scene of a run (docs/unresolved_scene.md).
 add_library(clumpflow_unresolved
   src/sphere_cell_map.cpp
   src/fluid_fraction.cpp
   src/displaced_volume.cpp
   src/face_cell_transfer.cpp
   src/momentum_exchange.cpp
+  src/shape_factor_table.cpp
+  src/particle_drag.cpp
+  src/particle_drag_laws.cpp
   src/scene_support.cpp
   src/read_grid.cpp
   src/read_boundaries.cpp
@@ -18,4 +22,4 @@ add_library(clumpflow_unresolved
 add_library(clumpflow::unresolved ALIAS clumpflow_unresolved)
 target_include_directories(clumpflow_unresolved PUBLIC include)
 target_link_libraries(clumpflow_unresolved PUBLIC clumpflow::flow clumpflow::geometry clumpflow::dem_scene clumpflow::drag
-  Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt)
+  clumpflow::dem_engine Eigen3::Eigen PRIVATE clumpflow::options fmt::fmt)

@@ -3,6 +3,7 @@
 // Every template of a DEM scene is a clump (a sphere is a clump of one), so each law applies to each of them: the
 // clump model and Hölzer–Sommerfeld read the clump's shape, the others its volume-equivalent sphere.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 
@@ -15,12 +16,10 @@ constexpr long long kMaxInterval = 1000000;
 constexpr long long kMaxDirectionTableCells = 64;
 
 DragLaw read_law(const SceneNode& node) {
-  const std::string law = node.as_choice({"lohse-palzer", "holzer-sommerfeld", "schiller-naumann", "di-felice", "gidaspow"});
-  return law == "lohse-palzer"        ? DragLaw::lohse_palzer
-         : law == "holzer-sommerfeld" ? DragLaw::holzer_sommerfeld
-         : law == "schiller-naumann"  ? DragLaw::schiller_naumann
-         : law == "di-felice"         ? DragLaw::di_felice
-                                      : DragLaw::gidaspow;
+  const auto names = drag_law_names();
+  const std::string law = node.as_string();
+  if (const auto found = find_drag_law(law)) return *found;
+  node.fail(law, fmt::format("one of {}", fmt::join(names, ", ")));
 }
 
 void read_drag(const SceneNode& node, DragSpec& drag) {

@@ -11,17 +11,6 @@ namespace clumpflow::unresolved {
 
 std::string_view momentum_model_name(MomentumModel model) { return model == MomentumModel::A ? "A" : "B"; }
 
-std::string_view drag_law_name(DragLaw law) {
-  switch (law) {
-    case DragLaw::lohse_palzer: return "lohse-palzer";
-    case DragLaw::holzer_sommerfeld: return "holzer-sommerfeld";
-    case DragLaw::schiller_naumann: return "schiller-naumann";
-    case DragLaw::di_felice: return "di-felice";
-    case DragLaw::gidaspow: return "gidaspow";
-  }
-  return "?";
-}
-
 std::string_view voidage_method_name(VoidageMethod method) { return method == VoidageMethod::centre ? "centre" : "divided"; }
 
 namespace detail {

@@ -20,27 +20,13 @@
 #include "clumpflow/flow/flow_boundaries.hpp"
 #include "clumpflow/flow/stretched_grid.hpp"
 #include "clumpflow/unresolved/fluid_fraction.hpp"
+#include "clumpflow/unresolved/momentum_model.hpp"
+#include "clumpflow/unresolved/particle_drag.hpp"
 
 namespace clumpflow::unresolved {
 
-/// The volume-averaged momentum equation (docs/conventions.md §8; CFDEMcoupling's modelType "A" and "B"):
-///   A: ∂(εu)/∂t + ∇·(εuu) = −ε∇p + ∇·(ετ) + εg − F_pf (per unit fluid density), each particle feeling −V_p∇p
-///      besides the drag (Lohse & Palzer 2019 Eq. 5);
-///   B: −∇p instead of −ε∇p, the drag entering as F / ε.
-enum class MomentumModel { A, B };
-
-/// The drag of one clump:
-///   lohse_palzer       the clump model, a partial force per sphere (drag/clump_drag.hpp, W from the direction table);
-///   holzer_sommerfeld  c_D(Re, sphericity, crosswise sphericity) of the whole clump (drag/holzer_sommerfeld.hpp);
-///   schiller_naumann   the sphere law on the clump's volume-equivalent sphere;
-///   di_felice          Dallavalle × ε^(2−χ) (Di Felice 1994) on the volume-equivalent sphere;
-///   gidaspow           Ergun (ε ≤ 0.8) / Wen–Yu (ε > 0.8) (Gidaspow 1994) on the volume-equivalent sphere.
-enum class DragLaw { lohse_palzer, holzer_sommerfeld, schiller_naumann, di_felice, gidaspow };
-
 /// "A", "B".
 [[nodiscard]] std::string_view momentum_model_name(MomentumModel model);
-/// The scene's spelling: "lohse-palzer", "holzer-sommerfeld", "schiller-naumann", "di-felice", "gidaspow".
-[[nodiscard]] std::string_view drag_law_name(DragLaw law);
 /// "centre", "divided".
 [[nodiscard]] std::string_view voidage_method_name(VoidageMethod method);
 
