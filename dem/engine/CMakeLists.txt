@@ -17,6 +17,7 @@ add_library(clumpflow_dem_engine
   src/rigid_body.cpp
   src/time_step.cpp
   src/engine.cpp
+  src/engine_fluid.cpp
   src/engine_state.cpp
   src/insertion_region.cpp
   src/insertion.cpp

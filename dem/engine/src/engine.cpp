@@ -242,6 +242,7 @@ void Engine::advance_to_forces() {
 // in space-frame form): v += (h/2) F/m, L += (h/2) τ.
 // Returns the NaN screen of what it read and wrote (v, L, F, τ; see check_finite): false if one is not finite.
 bool Engine::kick(double half_step) {
+  if (fluid_forces_active_) return fluid_kick(half_step, 1);  // engine_fluid.cpp; one flag test when uncoupled
   Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];
@@ -267,6 +268,7 @@ bool Engine::kick(double half_step) {
 // of two kick() calls. The angular velocity of the intermediate state is not needed: an isotropic body's ω = L/I
 // is set from the final L; an anisotropic body's is recomputed by drift() from L and the new orientation.
 bool Engine::kick_twice(double half_step) {
+  if (fluid_forces_active_) return fluid_kick(half_step, 2);
   Eigen::Vector3d screen = Eigen::Vector3d::Zero();
   for (std::size_t p = 0; p < particles_.size(); ++p) {
     const std::size_t k = particles_.template_index[p];

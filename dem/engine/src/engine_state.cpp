@@ -16,6 +16,7 @@ EngineState Engine::export_state() const {
   state.next_id = next_id_;
   state.elastic_energy = elastic_energy_;
   state.particles = particles_;
+  state.particles.clear_fluid_forces();  // not part of the state: the coupling sets it again after a restore
   // Touching sphere pairs of the last pass, from their place beside the pair list, sorted by key.
   state.sphere_contacts.reserve(sphere_contact_count_);
   for (std::size_t k = 0; k < pair_keys_.size(); ++k)
@@ -50,6 +51,8 @@ void Engine::restore_state(const EngineState& state) {
   }
   if (!(state.time >= 0.0)) throw_input_error(source, "time", fmt::format("{}", state.time), "a time >= 0 (s)");
   particles_ = p;
+  particles_.clear_fluid_forces();  // a restored engine is uncoupled until set_fluid_force (engine.hpp)
+  fluid_forces_active_ = false;
   time_ = state.time;
   step_count_ = state.step_count;
   next_id_ = state.next_id;

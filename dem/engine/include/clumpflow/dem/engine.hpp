@@ -10,6 +10,8 @@
 ///   forces   gravity + Hertz–Mindlin sphere–sphere and sphere–wall   (contact_model.hpp)
 ///   kick     v += (h/2) F/m,  L += (h/2) τ
 ///
+/// A fluid force linear in the particle's velocity (set_fluid_force, fluid_force.hpp) is added inside each kick
+/// by backward Euler over h/2 (docs/dem.md sec. 4, "Fluid coupling"): unconditionally stable in B h/m.
 /// Contact forces use the half-step velocities (as LIGGGHTS). Serial; the data layout (SoA, stable ids,
 /// extract/insert by id, histories keyed by ids) is the one an MPI decomposition needs (docs/dem.md sec. 7).
 #include <Eigen/Core>
@@ -26,6 +28,7 @@
 #include "clumpflow/dem/contact_history.hpp"
 #include "clumpflow/dem/contact_model.hpp"
 #include "clumpflow/dem/engine_state.hpp"
+#include "clumpflow/dem/fluid_force.hpp"
 #include "clumpflow/dem/material.hpp"
 #include "clumpflow/dem/mesh_wall.hpp"
 #include "clumpflow/dem/neighbour_list.hpp"
@@ -126,6 +129,18 @@ class Engine {
   void set_external_force(ParticleId id, const Eigen::Vector3d& force, const Eigen::Vector3d& torque);
   /// Sets every external force and torque back to zero (and stops adding them).
   void clear_external_forces();
+  /// The fluid-coupling force of a particle, linear in its own v and ω (fluid_force.hpp), from the next kick on
+  /// until set again or cleared: each half kick applies it by backward Euler (docs/dem.md sec. 4), so the
+  /// drag is re-evaluated with the velocity at the end of every half kick and stays stable for any m/B ≪ h.
+  /// particles().force/torque do not include it (they hold the last force evaluation, which both half kicks of
+  /// a step use); particles().applied_fluid_force/torque hold its value in the last half kick. Not part of
+  /// export_state() (restore_state() clears it; the caller sets it again, as external forces), nor of a
+  /// ParticleState (a particle extracted and inserted again is uncoupled). Throws std::out_of_range for an
+  /// unknown id, InputError for a non-finite value, B < 0, a J not symmetric or a drag that is not dissipative
+  /// (J − (|C|² I − C Cᵀ)/B not positive semi-definite, or C ≠ 0 with B = 0; each to 1e-10 relative).
+  void set_fluid_force(ParticleId id, const LinearFluidForce& fluid_force);
+  /// Uncouples every particle (zero fluid forces); a scene without one pays nothing in the kicks.
+  void clear_fluid_forces();
 
   /// Energies at the current time (after a full step velocities and positions are synchronous).
   [[nodiscard]] EnergyReport energy() const;
@@ -161,6 +176,8 @@ class Engine {
   // Stages of step(), in order.
   bool kick(double half_step);
   bool kick_twice(double half_step);
+  bool fluid_kick(double half_step, int kicks);  // kick (1) or kick_twice (2) with fluid forces (engine_fluid.cpp)
+  void fluid_half_kick(std::size_t p, double half_step);
   void advance_to_forces();
   bool drift(double step);
   void update_spheres();
@@ -243,6 +260,7 @@ class Engine {
   ParticleId next_id_ = 1;
   bool prepared_ = false;
   bool external_forces_active_ = false;  // some particle has had an external force or torque set since the last clear
+  bool fluid_forces_active_ = false;     // some particle has had a fluid force set since the last clear or restore
 };
 
 }  // namespace clumpflow::dem

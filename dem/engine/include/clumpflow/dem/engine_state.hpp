@@ -7,7 +7,8 @@
 /// last force pass, which used the half-step velocities, so they cannot be recomputed from the state), the
 /// sphere–sphere and sphere–wall contact histories (tangential springs, EPSD2 rolling torques), time, step
 /// count, next particle id and the elastic energy of the last pass.
-/// Not held: the Verlet list and the wall candidate lists. They are rebuilt on restore; the results do not
+/// Not held: fluid forces (Engine::set_fluid_force; their arrays are zero in an export, a restore leaves the engine
+/// uncoupled), the Verlet list and the wall candidate lists. They are rebuilt on restore; the results do not
 /// depend on when they were built, because pairs are summed in sorted order (neighbour_list.hpp), wall
 /// candidates in sphere order and a mesh candidate's triangles in triangle order, and both lists contain every
 /// touching contact while valid. The sphere-pair histories live beside the pair list (Engine), plane/cylinder/

@@ -40,6 +40,9 @@ struct ParticleState {
 };
 
 /// Per-particle arrays. All vectors have size() entries; change them through push_back/swap_remove only.
+/// `force` and `torque` are those of the last force evaluation (gravity, contacts, external forces): a fluid
+/// force set with Engine::set_fluid_force is not in them (it is applied inside the kicks); its value in the
+/// last half kick is in applied_fluid_force/applied_fluid_torque, so the whole force is the sum.
 struct Particles {
   std::vector<ParticleId> id;
   std::vector<std::size_t> template_index;
@@ -52,6 +55,17 @@ struct Particles {
   std::vector<Eigen::Vector3d> torque;            ///< N m, world, about the centre of mass
   std::vector<Eigen::Vector3d> external_force;    ///< N, world, set by a caller (a fluid coupling), added every step
   std::vector<Eigen::Vector3d> external_torque;   ///< N m, world, about the centre of mass, likewise
+  // The linear fluid force (fluid_force.hpp, Engine::set_fluid_force), field by field; not part of a checkpoint.
+  // Every fluid array of a particle with fluid_coupled 0 is zero.
+  std::vector<std::uint8_t> fluid_coupled;                ///< 0: none; 1: force, torque, B only; 2: also C or J
+  std::vector<Eigen::Vector3d> fluid_force;               ///< N, LinearFluidForce::force
+  std::vector<Eigen::Vector3d> fluid_torque;              ///< N m, LinearFluidForce::torque
+  std::vector<double> fluid_drag_rate;                    ///< B, kg/s
+  std::vector<Eigen::Vector3d> fluid_drag_moment;         ///< C, kg m/s
+  std::vector<Eigen::Matrix3d> fluid_rotational_drag;     ///< J, kg m²/s, symmetric
+  /// N, world: F = force − B v − ω × C applied in the last half kick (v, ω at its end); zero when uncoupled.
+  std::vector<Eigen::Vector3d> applied_fluid_force;
+  std::vector<Eigen::Vector3d> applied_fluid_torque;      ///< N m: τ = torque − C × v − J ω, likewise
 
   [[nodiscard]] std::size_t size() const { return id.size(); }
   /// Appends (forces and torques zero; angular velocity to be set by the caller). Returns the index.
@@ -62,6 +76,8 @@ struct Particles {
   /// Reorders: the particle at old index order[i] moves to index i (order is a permutation of 0..size-1).
   void permute(const std::vector<std::uint32_t>& order);
   [[nodiscard]] std::optional<std::size_t> index_of(ParticleId particle) const;
+  /// Zeroes every fluid-force array (no particle coupled).
+  void clear_fluid_forces();
 
  private:
   std::unordered_map<ParticleId, std::size_t> index_of_id_;
