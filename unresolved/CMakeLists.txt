@@ -8,6 +8,7 @@ add_library(clumpflow_unresolved
   src/displaced_volume.cpp
   src/face_cell_transfer.cpp
   src/momentum_exchange.cpp
+  src/coupled_solver.cpp
   src/shape_factor_table.cpp
   src/particle_drag.cpp
   src/particle_drag_laws.cpp
