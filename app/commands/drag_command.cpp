@@ -11,6 +11,7 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/drag_report/drag_sweep.hpp"
+#include "clumpflow/drag_report/terminal_velocity.hpp"
 #include "clumpflow/geometry/clump_io.hpp"
 #include "command_support.hpp"
 #include "commands.hpp"
@@ -34,6 +35,8 @@ struct DragCommandOptions {
   std::string sweep_re;
   std::string csv;
   std::string plot;
+  bool terminal = false;
+  drag_report::SettlingConditions settling;
   CLI::Option* re_option = nullptr;
   CLI::Option* angle_option = nullptr;
   CLI::Option* dir_option = nullptr;
@@ -192,13 +195,49 @@ int run_sweep(const DragCommandOptions& options, const drag_report::ClumpDescrip
   return 0;
 }
 
+// `--terminal`: the settling speed at the given orientation for every model
+int run_terminal(const DragCommandOptions& options, const drag_report::ClumpDescription& clump, const drag_report::DirectionDescription& direction) {
+  const auto& c = options.settling;
+  if (!(c.particle_density > c.fluid_density)) {
+    throw_input_error("--particle-density", "", fmt::format("{}", c.particle_density), fmt::format("a density above the fluid's {} kg/m³", c.fluid_density));
+  }
+  const auto velocities = drag_report::terminal_velocities(clump, direction, c, report_options(options));
+  if (options.json) {
+    nlohmann::json document;
+    document["file"] = options.file;
+    document["direction"] = to_json(direction.direction);
+    document["conditions"] = {{"particle_density", c.particle_density}, {"fluid_density", c.fluid_density},
+                              {"kinematic_viscosity", c.kinematic_viscosity}, {"gravity", c.gravity}};
+    document["d_v"] = clump.mass.volume_equivalent_diameter;
+    document["terminal"] = nlohmann::json::array();
+    for (const auto& t : velocities) {
+      document["terminal"].push_back({{"model", drag::drag_model_info(t.model).name}, {"velocity", t.velocity}, {"re", t.reynolds}, {"cd", t.drag_coefficient}});
+    }
+    print_json(document);
+    return 0;
+  }
+  const auto& e = direction.direction;
+  std::cout << fmt::format("clump {}: d_V = {:.6g} m, falling along e = ({:.4f}, {:.4f}, {:.4f}) in the clump frame\n", options.file,
+                           clump.mass.volume_equivalent_diameter, e.x(), e.y(), e.z());
+  std::cout << fmt::format("rho_p = {} kg/m3, rho = {} kg/m3, nu = {} m2/s, g = {} m/s2\n\n", c.particle_density, c.fluid_density,
+                           c.kinematic_viscosity, c.gravity);
+  std::cout << "  model                 U_t [m/s]        Re_t         c_D\n";
+  for (const auto& t : velocities) {
+    std::cout << fmt::format("  {:<20} {:11.6g} {:11.6g} {:11.6g}\n", drag::drag_model_info(t.model).name, t.velocity, t.reynolds, t.drag_coefficient);
+  }
+  return 0;
+}
+
 int run_drag(const DragCommandOptions& options) {
   const auto read = geometry::read_clump_file(options.file);
   for (const auto& warning : read.warnings) std::cerr << "clumpflow: warning: " << warning << '\n';
   const bool sweep = !options.sweep_angle.empty() || !options.sweep_re.empty();
+  if (options.terminal && (sweep || options.re_option->count() > 0)) {
+    throw_input_error("--terminal", "", "with --re or a sweep", "--terminal alone (it finds Re)");
+  }
   if (!sweep) {
-    if (options.re_option->count() == 0) throw_input_error("--re", "", "nothing", "--re RE (or --sweep-re)");
-    require_reynolds("--re", options.re);
+    if (!options.terminal && options.re_option->count() == 0) throw_input_error("--re", "", "nothing", "--re RE (or --sweep-re, or --terminal)");
+    if (!options.terminal) require_reynolds("--re", options.re);
     if (options.angle_option->count() == 0 && options.dir_option->count() == 0) {
       throw_input_error("--angle", "", "nothing", "--angle DEG or --dir X,Y,Z");
     }
@@ -209,6 +248,7 @@ int run_drag(const DragCommandOptions& options) {
   if (sweep) return run_sweep(options, clump);
   const Eigen::Vector3d e = options.dir_option->count() > 0 ? parse_direction("--dir", options.dir) : geometry::flow_direction(options.angle);
   const auto direction = drag_report::describe_direction(clump, e, shadowing_variant(options));
+  if (options.terminal) return run_terminal(options, clump, direction);
   const auto result = drag_report::evaluate_drag(clump, direction, options.re, report);
   for (const auto& warning : drag_report::quadrature_warnings(clump.mass, clump.surface, &direction.shadowing)) std::cerr << "clumpflow: warning: " << options.file << ": " << warning << '\n';
   if (options.json) {
@@ -245,6 +285,13 @@ Command register_drag(CLI::App& app) {
   command->add_option("--sweep-re", options->sweep_re, "Reynolds numbers R1,R2,... or START:STOP:STEP");
   command->add_option("--csv", options->csv, "Write the sweep table as CSV");
   command->add_option("--plot", options->plot, "Write F.png (c_D against Re, a panel per model) and F_angle.png (c_D against angle, a panel per Re); needs python3-matplotlib");
+  command->add_flag("--terminal", options->terminal, "Print the terminal settling velocity of every model at this orientation (needs the densities and viscosity)");
+  auto* rho_p = command->add_option("--particle-density", options->settling.particle_density, "Particle density, kg/m3 (--terminal)")->check(CLI::PositiveNumber);
+  auto* rho = command->add_option("--fluid-density", options->settling.fluid_density, "Fluid density, kg/m3 (--terminal)")->check(CLI::PositiveNumber);
+  auto* nu = command->add_option("--viscosity", options->settling.kinematic_viscosity, "Kinematic viscosity, m2/s (--terminal)")->check(CLI::PositiveNumber);
+  command->add_option("--gravity", options->settling.gravity, "|g|, m/s2 (--terminal)")->check(CLI::PositiveNumber)->capture_default_str();
+  for (auto* needed : {rho_p, rho, nu}) needed->needs(command->get_option("--terminal"));
+  command->get_option("--terminal")->needs(rho_p)->needs(rho)->needs(nu);
   return {command, [options] { return run_drag(*options); }};
 }
 

@@ -5,6 +5,7 @@ add_library(clumpflow_drag_report
   src/clump_description.cpp
   src/drag_report.cpp
   src/drag_sweep.cpp
+  src/terminal_velocity.cpp
 )
 add_library(clumpflow::drag_report ALIAS clumpflow_drag_report)
 target_include_directories(clumpflow_drag_report PUBLIC include)

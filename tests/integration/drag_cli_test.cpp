@@ -161,3 +161,33 @@ TEST_F(DragCli, BadInputExitsTwoAndWritesNothing) {
   }
   EXPECT_FALSE(std::filesystem::exists(csv));
 }
+
+// `--terminal`: a sphere of 100 µm, ρ_p = 3000 kg/m³, in ρ = 10 kg/m³, ν = 1e-5 m²/s (the settling sphere of
+// studies/unresolved): Schiller–Naumann's terminal speed solves (ρ_p − ρ) V g = 3πμ d U (1 + 0.15 Re^0.687), here by
+// bisection independently of drag_report; and every model's c_D at its Re_t balances the net weight.
+TEST_F(DragCli, TerminalVelocityBalancesTheNetWeight) {
+  const std::string small = write_file(dir, "small.txt", "0 0 0 5e-5\n");
+  const auto json = run_json("drag " + small + " --angle 0 --terminal --particle-density 3000 --fluid-density 10 --viscosity 1e-5");
+  const double d = 1e-4, rho_p = 3000.0, rho = 10.0, nu = 1e-5, g = 9.81;
+  const double weight = (rho_p - rho) * std::numbers::pi * d * d * d / 6.0 * g;
+  double low = 0.0, high = 10.0;
+  for (int k = 0; k < 200; ++k) {
+    const double u = 0.5 * (low + high);
+    (3.0 * std::numbers::pi * rho * nu * d * u * (1.0 + 0.15 * std::pow(u * d / nu, 0.687)) > weight ? high : low) = u;
+  }
+  ASSERT_EQ(json["terminal"].size(), 7u);
+  for (const auto& entry : json["terminal"]) {
+    const double u = entry["velocity"].get<double>(), cd = entry["cd"].get<double>();
+    EXPECT_NEAR(cd * 0.5 * rho * u * u * std::numbers::pi / 4.0 * d * d / weight, 1.0, 1e-9) << entry["model"];
+    EXPECT_NEAR(entry["re"].get<double>(), u * d / nu, 1e-9 * entry["re"].get<double>());
+    if (entry["model"] == "schiller-naumann") {
+      EXPECT_NEAR(u, 0.5 * (low + high), 1e-9 * u);
+    }
+  }
+  const auto light = run_clumpflow("drag " + small + " --angle 0 --terminal --particle-density 5 --fluid-density 10 --viscosity 1e-5");
+  EXPECT_EQ(light.exit_status, 2);
+  EXPECT_NE(light.err.find("--particle-density"), std::string::npos) << light.err;
+  const auto with_re = run_clumpflow("drag " + small + " --angle 0 --re 3 --terminal --particle-density 3000 --fluid-density 10 --viscosity 1e-5");
+  EXPECT_EQ(with_re.exit_status, 2);
+  EXPECT_NE(with_re.err.find("--terminal"), std::string::npos) << with_re.err;
+}

@@ -74,6 +74,9 @@ CoupledSolver::~CoupledSolver() {
   for (Vec* v : {&fraction_, &previous_fraction_, &continuity_, &face_fraction_, &gradient_}) VecDestroy(v);
 }
 
+const std::vector<Eigen::Vector3d>& CoupledSolver::sampled_velocity() const { return samples_->velocity; }
+const std::vector<double>& CoupledSolver::sampled_fraction() const { return samples_->fraction; }
+
 void CoupledSolver::rebuild_footprints() {
   engine_.prepare();
   const dem::Spheres& spheres = engine_.spheres();

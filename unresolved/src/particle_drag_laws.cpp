@@ -10,6 +10,17 @@
 #include "clumpflow/unresolved/particle_drag.hpp"
 
 namespace clumpflow::unresolved {
+namespace {
+// β = |F(U)|/|U| is the coefficient an implicit step multiplies the slip by, so at (or near) zero slip it must be its
+// limit, not 0 (a particle released at rest would otherwise fall a whole interval undamped) [ours]: the slip is
+// evaluated no slower than Re = 1e-6 on the length d, along U (or x when U = 0).
+Eigen::Vector3d evaluation_slip(const Eigen::Vector3d& slip, double length, double nu) {
+  const double slowest = 1e-6 * nu / length;
+  const double speed = slip.norm();
+  if (speed >= slowest) return slip;
+  return speed > 0.0 ? Eigen::Vector3d(slip * (slowest / speed)) : Eigen::Vector3d(slowest, 0.0, 0.0);
+}
+}  // namespace
 
 void ParticleDrag::lohse_palzer(const TemplateData& t, const dem::Engine& engine, std::size_t p, std::size_t first,
                                 const Eigen::Vector3d& relative_velocity, std::span<const Eigen::Vector3d> fluid_velocity,
@@ -34,7 +45,8 @@ void ParticleDrag::lohse_palzer(const TemplateData& t, const dem::Engine& engine
     const std::size_t s = first + k;
     drag::SphereFlowState state;
     state.lever_arm = spheres.position[s] - particles.position[p];                            // r_s = x_s - x_p
-    state.relative_velocity = fluid_velocity[s] - velocity - spin.cross(state.lever_arm);  // U_i = u_s - v_p - omega x r_s
+    state.relative_velocity = evaluation_slip(fluid_velocity[s] - velocity - spin.cross(state.lever_arm), t.diameter[k],
+                                              fluid_.kinematic_viscosity);  // U_i = u_s - v_p - omega x r_s
     state.descriptor.diameter = t.diameter[k];
     state.descriptor.a_fs = t.exposed_fraction[k];
     if (shadowing) {
@@ -51,17 +63,18 @@ void ParticleDrag::lohse_palzer(const TemplateData& t, const dem::Engine& engine
     const drag::SphereDragResult result = drag::sphere_partial_force(settings_.coefficients, fluid_, t.volume_equivalent_diameter,
                                                                      state, options, voidage);
     const double speed = state.relative_velocity.norm();
-    beta[s] = speed > 0.0 ? result.force.norm() / speed : 0.0;  // F_i = beta_s U_i
+    beta[s] = result.force.norm() / speed;  // F_i = beta_s U_i
     report.clamped += result.clamped ? 1 : 0;
     report.skipped += result.skipped ? 1 : 0;
     report.largest_reynolds = std::max(report.largest_reynolds, result.re_s);
   }
 }
 
-double ParticleDrag::clump_beta(const TemplateData& t, const Eigen::Quaterniond& orientation, const Eigen::Vector3d& relative_velocity,
+double ParticleDrag::clump_beta(const TemplateData& t, const Eigen::Quaterniond& orientation, const Eigen::Vector3d& slip,
                                 double void_fraction, DragReport& report) const {
-  const double speed = relative_velocity.norm();
   const double d = t.volume_equivalent_diameter;
+  const Eigen::Vector3d relative_velocity = evaluation_slip(slip, d, fluid_.kinematic_viscosity);
+  const double speed = relative_velocity.norm();
   switch (settings_.law) {
     case DragLaw::gidaspow: {
       // Gidaspow 1994 at the clump's mean eps with d = d_V: f = beta V / (1 - eps) U_rel (finite also at U_rel = 0)
@@ -70,10 +83,8 @@ double ParticleDrag::clump_beta(const TemplateData& t, const Eigen::Quaterniond&
       return exchange.beta_per_solids * t.volume;
     }
     case DragLaw::holzer_sommerfeld: {
-      if (!(speed > 0.0)) return 0.0;
       const double eps = settings_.voidage_correction ? void_fraction : 1.0;
       const double re = eps * speed * d / fluid_.kinematic_viscosity;  // superficial Re with d_V (Di Felice 1994)
-      if (!(re > 0.0)) return 0.0;                                     // |U_rel| so small that Re underflows
       report.largest_reynolds = std::max(report.largest_reynolds, re);
       const drag::ShapeFactors shape = t.shape ? t.shape->shape_factors(orientation.conjugate() * relative_velocity) : drag::ShapeFactors{};
       const double cd = drag::holzer_sommerfeld_cd(re, shape, settings_.holzer_sommerfeld);  // Hoelzer & Sommerfeld 2008
@@ -91,7 +102,7 @@ double ParticleDrag::clump_beta(const TemplateData& t, const Eigen::Quaterniond&
       options.sphere_drag.law = schiller ? drag::SphereDragLaw::schiller_naumann : drag::SphereDragLaw::dallavalle;
       const drag::SphereVoidageForce force = drag::di_felice_sphere_force(fluid_, d, relative_velocity, eps, options);
       report.largest_reynolds = std::max(report.largest_reynolds, force.reynolds);
-      return speed > 0.0 ? force.force.norm() / speed : 0.0;
+      return force.force.norm() / speed;
     }
     case DragLaw::lohse_palzer: break;  // per sphere, not here
   }

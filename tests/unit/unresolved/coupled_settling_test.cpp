@@ -11,10 +11,9 @@
 #include <numbers>
 #include <regex>
 
-#include "clumpflow/core/scene_node.hpp"
-#include "clumpflow/dem_scene/scene.hpp"
-#include "clumpflow/unresolved/coupled_solver.hpp"
-#include "clumpflow/unresolved/unresolved_scene.hpp"
+#include "clumpflow/drag_report/terminal_velocity.hpp"
+#include "clumpflow/geometry/clump_io.hpp"
+#include "coupled_rig.hpp"
 
 using namespace clumpflow;
 
@@ -46,18 +45,10 @@ double schiller_naumann_terminal_velocity(double d, double rho_p, double rho, do
 }  // namespace
 
 TEST(CoupledSettling, TheSlipReachesTheTerminalVelocityOfTheDragLawAndTheExchangeBalances) {
-  const auto root = SceneNode::load_text(taller_settling_scene(), "settling_sphere.yaml (20 mm)");
-  const unresolved::UnresolvedScene scene = unresolved::read_unresolved_scene(root);
-  dem::Engine engine = dem_scene::build_engine(scene.dem);
-  const flow::StaggeredLayout layout(PETSC_COMM_WORLD, scene.axes, scene.periodic);
-  unresolved::DragSettings drag_settings;
-  drag_settings.law = scene.coupling.drag.law;
-  drag_settings.voidage_correction = scene.coupling.drag.voidage_correction;
-  unresolved::ParticleDrag drag(drag_settings, {scene.fluid.density, scene.fluid.kinematic_viscosity()}, engine.templates());
-  unresolved::CouplingSettings settings{scene.fluid.density, scene.fluid.kinematic_viscosity(), scene.coupling.model,
-                                        scene.coupling.voidage.method, scene.coupling.voidage.minimum, scene.coupling.interval,
-                                        scene.coupling.implicit_drag};
-  unresolved::CoupledSolver solver(layout, scene.boundaries, settings, engine, drag);
+  test::CoupledRig rig(taller_settling_scene(), "settling_sphere.yaml (20 mm)");
+  const auto& scene = rig.scene;
+  auto& engine = rig.engine;
+  auto& solver = rig.solver;
   solver.start();
   const auto steps = static_cast<int>(std::lround(0.1 / solver.fluid_time_step()));
   double worst_balance = 0.0;
@@ -69,15 +60,78 @@ TEST(CoupledSettling, TheSlipReachesTheTerminalVelocityOfTheDragLawAndTheExchang
   }
   const double v_t = schiller_naumann_terminal_velocity(1e-4, 3000.0, scene.fluid.density, scene.fluid.dynamic_viscosity, 9.81);
   const double v = -engine.particles().velocity[0].z();
-  // the slip: sample the fluid at the sphere once more (a step of zero length would do the same); here its velocity
-  // through the exchange balance: on_particles = β (u_s − v) and β from the law at that slip
-  const auto report = solver.step();
-  const double beta_slip = report.balance.on_particles.z();  // β (u_s − v)_z, N
-  const double weight = (3000.0 - scene.fluid.density) * std::numbers::pi * 1e-12 / 6.0 * 9.81;
-  std::printf("v = %.5f m/s, terminal (Schiller-Naumann) %.5f m/s, drag / net weight = %.5f, worst balance %.2e\n", v, v_t,
-              beta_slip / weight, worst_balance);
-  // after 6 response times (τ_p = 16.7 ms) the sphere is within e^-6 = 0.25 % of its steady state: drag = net weight
-  EXPECT_NEAR(beta_slip / weight, 1.0, 0.01);
+  const double slip = solver.sampled_velocity()[0].z() + v;  // u_s − v along gravity, sampled at the last step's start
+  std::printf("v = %.5f m/s, slip %.5f m/s, terminal (Schiller-Naumann) %.5f m/s, worst balance %.2e\n", v, slip, v_t, worst_balance);
+  // after 6 response times (τ_p = 16.7 ms) the sphere is within e^-6 = 0.25 % of its steady state; −V∇p' adds
+  // ~ρ/ρ_p of the weight's share at most (0.3 %)
+  EXPECT_NEAR(slip / v_t, 1.0, 0.01);
   EXPECT_LT(worst_balance, 1e-12);  // the same sums over a handful of terms: round-off
   EXPECT_GT(v, 0.5 * v_t);          // it settles (the fluid dragged along by it slows it; see docs/validation.md)
+}
+
+// The 12-sphere torus of studies/clumps (d_V = 4.47 mm, ρ_p = 2500 kg/m³) settling flat (its axis along gravity, a
+// node of the direction table) in a viscous fluid (ρ = 1000 kg/m³, ν = 1e-4 m²/s) under the clump model: with cells
+// of 20 mm all twelve spheres sample one cell, so the clump sees a uniform stream, and its slip must reach the
+// terminal velocity that `clumpflow drag --terminal` computes from the exact geometry (drag_report), 0.0512 m/s at
+// Re 2.3, within 1 %; it keeps its orientation (no torque by symmetry). The cell is 170 times the clump's volume:
+// in model A the clump also feels −V ∇p' of the pressure that carries its own drag in its cell, about V/V_cell of its
+// weight (0.6 % here; 10 mm cells, V/V_cell = 4.7 %, left the slip 2.5 % low).
+TEST(CoupledSettling, AFlatTorusSlipsAtTheTerminalVelocityOfTheDragCommand) {
+  const std::string clump = std::string(CLUMPFLOW_SOURCE_DIR) + "/studies/clumps/torus_12spheres.txt";
+  const std::string text = R"(
+fluid: {density: 1000, viscosity: 0.1}
+grid:
+  x: {low: 0, high: 0.06, cells: 3}
+  y: {low: 0, high: 0.06, cells: 3}
+  z: {low: 0, high: 0.20, cells: 10}
+boundaries:
+  x-: {type: wall}
+  x+: {type: wall}
+  y-: {type: wall}
+  y+: {type: wall}
+  z-: {type: wall}
+  z+: {type: wall}
+dem:
+  materials:
+    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
+    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
+  templates:
+    torus: {clump: )" + clump + R"(, material: particle}
+  walls:
+    box: {type: box, low: [0, 0, 0], high: [0.06, 0.06, 0.20], material: wall}
+  insertion:
+    - {template: torus, count: 1, random_orientation: false, region: {low: [0.025999, 0.025999, 0.175999], high: [0.034001, 0.034001, 0.184001]}}
+  gravity: [0, 0, -9.81]
+  time: {step: 1.0e-5, impact_velocity: 0.5, end: 0.4, output_interval: 0.1}
+coupling:
+  model: A
+  interval: 10
+  drag: {law: lohse-palzer, voidage_correction: false, direction_table_cells: 8}
+  voidage: {method: centre, minimum: 0.1}
+)";
+  test::CoupledRig rig(text, "flat torus");
+  const auto& t = rig.engine.clump_template(0);
+  // the principal frame's third axis (largest moment) is the torus axis: along gravity with random_orientation false
+  ASSERT_GT(t.principal_inertia[2], 1.5 * t.principal_inertia[1]);
+  rig.solver.start();
+  const auto steps = static_cast<int>(std::lround(0.4 / rig.solver.fluid_time_step()));
+  for (int n = 0; n < steps; ++n) ASSERT_GT(rig.solver.step().fluid.pressure_reason, 0);
+  rig.solver.step();
+  const auto& particles = rig.engine.particles();
+  const auto shares = rig.drag.volume_shares(0);
+  Eigen::Vector3d mean_fluid = Eigen::Vector3d::Zero();
+  for (std::size_t s = 0; s < shares.size(); ++s) mean_fluid += shares[s] * rig.solver.sampled_velocity()[s];
+  const double slip = (mean_fluid - particles.velocity[0]).z();
+  // the reference: the drag command's computation, exact descriptors, flow along the torus axis (x of the clump file)
+  const auto read = geometry::read_clump_file(clump);
+  const auto described = drag_report::describe_clump(read.clump);
+  const auto direction = drag_report::describe_direction(described, Eigen::Vector3d::UnitX(), geometry::ShadowingVariant::flux_weighted);
+  drag_report::DragReportOptions options;
+  options.models = {drag::DragModel::lohse_palzer};
+  const auto terminal = drag_report::terminal_velocities(described, direction, {2500.0, 1000.0, 1e-4, 9.81}, options);
+  const Eigen::Vector3d axis = particles.orientation[0] * Eigen::Vector3d::UnitZ();
+  std::printf("torus: v = %.5f m/s, slip %.5f m/s, drag command %.5f m/s (Re %.3f), axis tilt %.2e rad\n", -particles.velocity[0].z(), slip,
+              terminal[0].velocity, terminal[0].reynolds, std::acos(std::min(1.0, std::abs(axis.z()))));
+  EXPECT_NEAR(slip / terminal[0].velocity, 1.0, 0.01);
+  EXPECT_LT(std::acos(std::min(1.0, std::abs(axis.z()))), 1e-6);
 }

@@ -507,8 +507,10 @@ TEST(ParticleDrag, ClumpLawsAreTheirFunctionsOfTheVolumeEquivalentSphere) {
   }
 }
 
-// No mean slip but a spinning clump: lohse-palzer uses the direction-averaged descriptors and says so; the clump laws
-// give no drag (gidaspow its finite viscous coefficient); spheres at rest relative to the fluid carry beta = 0.
+// No mean slip but a spinning clump: lohse-palzer uses the direction-averaged descriptors and says so. At zero slip
+// beta is its limit |F|/|U| as U -> 0 (the implicit coupling multiplies the slip by it), not 0: Schiller-Naumann's
+// clump beta is Stokes' 3 pi mu d_V (1 + 0.15 Re^0.687 at the evaluation floor Re = 1e-6: 1.1e-5 above it) shared by
+// volume, gidaspow keeps its finite viscous coefficient, and lohse-palzer spheres at rest relative to the fluid too.
 TEST(ParticleDrag, SpinWithoutMeanSlip) {
   Scene scene({three_spheres()});
   const auto id = scene.add(0, Eigen::Vector3d::Zero(), kTurn, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, 100));
@@ -523,11 +525,15 @@ TEST(ParticleDrag, SpinWithoutMeanSlip) {
   EXPECT_EQ(report.without_direction, 1u);
   for (double b : beta) EXPECT_GT(b, 0.0);
   unresolved::ParticleDrag schiller(settings_for(unresolved::DragLaw::schiller_naumann), kWater, scene.engine->templates());
-  for (double b : evaluate(schiller, *scene.engine, field)) EXPECT_EQ(b, 0.0);
+  Field clear = field;  // ε = 1: no Di Felice factor
+  std::fill(clear.fraction.begin(), clear.fraction.end(), 1.0);
+  const auto stokes = evaluate(schiller, *scene.engine, clear);
+  const double clump_stokes = 3.0 * std::numbers::pi * kWater.density * kWater.kinematic_viscosity * schiller.volume_equivalent_diameter(0);
+  for (std::size_t s = 0; s < stokes.size(); ++s) EXPECT_NEAR(stokes[s], clump_stokes * schiller.volume_shares(0)[s], 2e-5 * clump_stokes);
   unresolved::ParticleDrag gidaspow(settings_for(unresolved::DragLaw::gidaspow), kWater, scene.engine->templates());
   for (double b : evaluate(gidaspow, *scene.engine, field)) EXPECT_GT(b, 0.0);
   scene.engine->set_angular_velocity(id, Eigen::Vector3d::Zero());
-  for (double b : evaluate(lohse_palzer, *scene.engine, field)) EXPECT_EQ(b, 0.0);
+  for (double b : evaluate(lohse_palzer, *scene.engine, field)) EXPECT_GT(b, 0.0);
 }
 
 TEST(ParticleDrag, RejectsBadFluidFractionsVelocitiesAndSettings) {

@@ -74,6 +74,9 @@ class CoupledSolver {
   [[nodiscard]] Vec fluid_fraction() const { return fraction_; }  ///< ε per cell (cell DM)
   [[nodiscard]] double fluid_time_step() const { return fluid_dt_; }
   [[nodiscard]] const CouplingSettings& settings() const { return settings_; }
+  /// The fluid velocity and fraction sampled at every sphere (engine sphere order) at the start of the last step.
+  [[nodiscard]] const std::vector<Eigen::Vector3d>& sampled_velocity() const;
+  [[nodiscard]] const std::vector<double>& sampled_fraction() const;
   /// The particles' force on the fluid at the faces for the fluid's current velocity (N; face DM). Collective.
   void exchange_force(Vec force) const { exchange_->force_on_fluid(fluid_->velocity(), force); }
 

@@ -16,8 +16,9 @@
 ///   schiller-naumann   per clump as its volume-equivalent sphere; optional Di Felice factor at eps_clump.
 ///   di-felice          per clump: Di Felice 1994 (Dallavalle) for the volume-equivalent sphere at eps_clump.
 ///   gidaspow           per clump: Gidaspow 1994 (drag/gidaspow.hpp) at eps_clump, d = d_V: beta V / (1 - eps).
-/// The clump laws share beta_clump out as beta_s = beta_clump V_s / V. beta_s = 0 where the law's force vanishes with
-/// the velocity (U = 0); Gidaspow's coefficient has a finite limit there and keeps it.
+/// The clump laws share beta_clump out as beta_s = beta_clump V_s / V. At zero slip beta is its limit |F|/|U| as U -> 0
+/// (the slip evaluated no slower than Re = 1e-6 on the sphere or d_V) [ours]: the implicit coupling multiplies the slip
+/// by it, so 0 there would leave a particle released at rest undamped for a whole coupling interval.
 /// Not thread-safe per object: evaluate reuses scratch buffers (it allocates nothing once constructed).
 #include <Eigen/Core>
 #include <cstddef>
