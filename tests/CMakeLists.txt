@@ -28,6 +28,8 @@ function(clumpflow_add_mpi_gtest name test_name label ranks timeout)
   find_program(CLUMPFLOW_MPIEXEC NAMES mpiexec mpirun REQUIRED)
   add_executable(${name} ${ARG_SOURCES} ${PROJECT_SOURCE_DIR}/tests/petsc_test_main.cpp)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest PkgConfig::PETSc MPI::MPI_CXX clumpflow::options)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(${name} PRIVATE CLUMPFLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${test_name} COMMAND ${CLUMPFLOW_MPIEXEC} -n ${ranks} --oversubscribe $<TARGET_FILE:${name}>)
   set_tests_properties(${test_name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -16,7 +16,7 @@ add_test(NAME ibm_command_ranks_agree
 set_tests_properties(ibm_command_ranks_agree PROPERTIES LABELS mpi TIMEOUT 600
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# The unresolved solver's fluid fraction on two ranks against one.
+# The unresolved solver on two ranks against one: the fluid fraction, the coupled step.
 clumpflow_add_mpi_gtest(unresolved_mpi_tests unresolved_two_ranks mpi 2 300
-  SOURCES fluid_fraction_ranks_test.cpp
+  SOURCES fluid_fraction_ranks_test.cpp coupled_ranks_test.cpp
   LIBS clumpflow::unresolved)
