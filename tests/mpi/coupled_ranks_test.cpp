@@ -8,48 +8,11 @@
 #include <gtest/gtest.h>
 #include <petscsys.h>
 
-#include <regex>
-
 #include "coupled_rig.hpp"
+#include "coupled_scenes.hpp"
 
 using namespace clumpflow;
 
-namespace {
-std::string suspension(const std::string& method) {
-  std::string text = R"(
-fluid: {density: 1000, viscosity: 0.05}
-grid:
-  x: {low: 0, high: 0.02, cells: 8}
-  y: {low: 0, high: 0.02, cells: 8}
-  z: {low: 0, high: 0.04, cells: 16}
-boundaries:
-  x-: {type: wall}
-  x+: {type: wall}
-  y-: {type: wall}
-  y+: {type: wall}
-  z-: {type: velocity_inlet, velocity: [0, 0, 0.001]}
-  z+: {type: pressure_outlet}
-dem:
-  materials:
-    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
-    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
-  templates:
-    bead: {diameter: 1.0e-3, material: particle}
-  walls:
-    box: {type: box, low: [0, 0, 0], high: [0.02, 0.02, 0.04], material: wall}
-  insertion:
-    - {template: bead, count: 600, region: {low: [0.002, 0.002, 0.01], high: [0.018, 0.018, 0.035]}}
-  gravity: [0, 0, -9.81]
-  time: {step: 1.0e-5, impact_velocity: 0.2, end: 0.003, output_interval: 0.001}
-coupling:
-  model: A
-  interval: 10
-  drag: {law: di-felice}
-  voidage: {method: METHOD, minimum: 0.3}
-)";
-  return std::regex_replace(text, std::regex("METHOD"), method);
-}
-}  // namespace
 
 TEST(CoupledRanks, TwoRanksFollowTheOneRankRun) {
   PetscMPIInt size = 0;
@@ -57,8 +20,8 @@ TEST(CoupledRanks, TwoRanksFollowTheOneRankRun) {
   ASSERT_GE(size, 2) << "run this executable with mpiexec -n 2";
   for (const char* option : {"-unresolved_pressure_ksp_rtol", "-unresolved_velocity_ksp_rtol"}) PetscOptionsSetValue(nullptr, option, "1e-13");
   for (const std::string method : {"centre", "divided"}) {
-    test::CoupledRig split(suspension(method), "suspension (2 ranks)", PETSC_COMM_WORLD);
-    test::CoupledRig whole(suspension(method), "suspension (1 rank)", PETSC_COMM_SELF);
+    test::CoupledRig split(test::settling_column("A", method, 0.001), "column (2 ranks)", PETSC_COMM_WORLD);
+    test::CoupledRig whole(test::settling_column("A", method, 0.001), "column (1 rank)", PETSC_COMM_SELF);
     split.solver.start();
     whole.solver.start();
     auto compare = [&](const char* when, double velocity_tolerance, double mean_tolerance) {

@@ -15,41 +15,11 @@
 #include "clumpflow/flow/stag_arrays.hpp"
 #include "clumpflow/unresolved/face_cell_transfer.hpp"
 #include "coupled_rig.hpp"
+#include "coupled_scenes.hpp"
 
 using namespace clumpflow;
 
 namespace {
-const char* kColumn = R"(
-fluid: {density: 1000, viscosity: 0.05}
-grid:
-  x: {low: 0, high: 0.02, cells: 8}
-  y: {low: 0, high: 0.02, cells: 8}
-  z: {low: 0, high: 0.04, cells: 16}
-boundaries:
-  x-: {type: wall}
-  x+: {type: wall}
-  y-: {type: wall}
-  y+: {type: wall}
-  z-: {type: velocity_inlet, velocity: [0, 0, 0.002]}
-  z+: {type: pressure_outlet}
-dem:
-  materials:
-    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
-    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
-  templates:
-    bead: {diameter: 1.0e-3, material: particle}
-  walls:
-    box: {type: box, low: [0, 0, 0], high: [0.02, 0.02, 0.04], material: wall}
-  insertion:
-    - {template: bead, count: 600, region: {low: [0.002, 0.002, 0.01], high: [0.018, 0.018, 0.035]}}
-  gravity: [0, 0, -9.81]
-  time: {step: 1.0e-5, impact_velocity: 0.2, end: 0.03, output_interval: 0.01}
-coupling:
-  model: MODEL
-  interval: 10
-  drag: {law: di-felice}
-  voidage: {method: divided, minimum: 0.3}
-)";
 
 // Σ u·n A over the faces of one side (outward positive)
 double side_flux(const flow::StaggeredLayout& layout, Vec velocity, int d, int side) {
@@ -67,9 +37,7 @@ double side_flux(const flow::StaggeredLayout& layout, Vec velocity, int d, int s
 TEST(CoupledConservation, ContinuityFluxesParticleVolumeAndExchangeBalanceEveryStep) {
   PetscOptionsSetValue(nullptr, "-unresolved_pressure_ksp_rtol", "1e-10");
   for (const std::string model : {"A", "B"}) {
-    std::string text = kColumn;
-    text.replace(text.find("MODEL"), 5, model);
-    test::CoupledRig rig(text, "settling column, model " + model);
+    test::CoupledRig rig(test::settling_column(model, "divided"), "settling column, model " + model);
     const auto& layout = rig.layout;
     const flow::MacOperators operators(layout, rig.scene.boundaries.pressure_boundaries());
     const unresolved::FaceCellTransfer transfer(layout);

@@ -14,6 +14,7 @@
 #include "clumpflow/drag_report/terminal_velocity.hpp"
 #include "clumpflow/geometry/clump_io.hpp"
 #include "coupled_rig.hpp"
+#include "coupled_scenes.hpp"
 
 using namespace clumpflow;
 
@@ -78,37 +79,15 @@ TEST(CoupledSettling, TheSlipReachesTheTerminalVelocityOfTheDragLawAndTheExchang
 // weight (0.6 % here; 10 mm cells, V/V_cell = 4.7 %, left the slip 2.5 % low).
 TEST(CoupledSettling, AFlatTorusSlipsAtTheTerminalVelocityOfTheDragCommand) {
   const std::string clump = std::string(CLUMPFLOW_SOURCE_DIR) + "/studies/clumps/torus_12spheres.txt";
-  const std::string text = R"(
-fluid: {density: 1000, viscosity: 0.1}
-grid:
-  x: {low: 0, high: 0.06, cells: 3}
-  y: {low: 0, high: 0.06, cells: 3}
-  z: {low: 0, high: 0.20, cells: 10}
-boundaries:
-  x-: {type: wall}
-  x+: {type: wall}
-  y-: {type: wall}
-  y+: {type: wall}
-  z-: {type: wall}
-  z+: {type: wall}
-dem:
-  materials:
-    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
-    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
-  templates:
-    torus: {clump: )" + clump + R"(, material: particle}
-  walls:
-    box: {type: box, low: [0, 0, 0], high: [0.06, 0.06, 0.20], material: wall}
-  insertion:
-    - {template: torus, count: 1, random_orientation: false, region: {low: [0.025999, 0.025999, 0.175999], high: [0.034001, 0.034001, 0.184001]}}
-  gravity: [0, 0, -9.81]
-  time: {step: 1.0e-5, impact_velocity: 0.5, end: 0.4, output_interval: 0.1}
-coupling:
-  model: A
-  interval: 10
-  drag: {law: lohse-palzer, voidage_correction: false, direction_table_cells: 8}
-  voidage: {method: centre, minimum: 0.1}
-)";
+  test::BoxScene b;
+  b.viscosity = 0.1;
+  b.size = {0.06, 0.06, 0.20};
+  b.cells = {3, 3, 10};
+  b.templates = "    torus: {clump: " + clump + ", material: particle}";
+  b.insertion = "    - {template: torus, count: 1, random_orientation: false, region: {low: [0.025999, 0.025999, 0.175999], high: [0.034001, 0.034001, 0.184001]}}";
+  b.time = "{step: 1.0e-5, impact_velocity: 0.5, end: 0.4, output_interval: 0.1}";
+  b.coupling = "  model: A\n  interval: 10\n  drag: {law: lohse-palzer, voidage_correction: false, direction_table_cells: 8}\n  voidage: {method: centre, minimum: 0.1}";
+  const std::string text = test::box_scene_text(b);
   test::CoupledRig rig(text, "flat torus");
   const auto& t = rig.engine.clump_template(0);
   // the principal frame's third axis (largest moment) is the torus axis: along gravity with random_orientation false

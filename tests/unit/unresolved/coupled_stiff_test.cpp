@@ -12,53 +12,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 #include <string>
 
 #include "clumpflow/flow/stag_arrays.hpp"
 #include "coupled_rig.hpp"
+#include "coupled_scenes.hpp"
 
 using namespace clumpflow;
 
 namespace {
-std::string suspension_scene(bool implicit_drag, int count, double cell_count_per_side, double minimum = 0.1) {
-  std::string text = R"(
-fluid: {density: 1000, viscosity: 0.1}
-grid:
-  x: {low: 0, high: 1.0e-2, cells: CELLS}
-  y: {low: 0, high: 1.0e-2, cells: CELLS}
-  z: {low: 0, high: 1.0e-2, cells: CELLS}
-boundaries:
-  x-: {type: wall}
-  x+: {type: wall}
-  y-: {type: wall}
-  y+: {type: wall}
-  z-: {type: wall}
-  z+: {type: wall}
-dem:
-  materials:
-    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
-    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
-  templates:
-    fine: {diameter: 1.0e-4, material: particle}
-  walls:
-    box: {type: box, low: [0, 0, 0], high: [1.0e-2, 1.0e-2, 1.0e-2], material: wall}
-  insertion:
-    - {template: fine, count: COUNT, region: {low: [1.0e-3, 1.0e-3, 1.0e-3], high: [9.0e-3, 9.0e-3, 9.0e-3]}}
-  gravity: [0, 0, -9.81]
-  time: {step: 1.3889e-3, impact_velocity: 1.0e-3, end: 0.6944, output_interval: 0.1, force: true}
-coupling:
-  model: A
-  interval: 10
-  implicit_drag: IMPLICIT
-  drag: {law: schiller-naumann, voidage_correction: false}
-  voidage: {method: centre, minimum: MINIMUM}
-)";
-  text = std::regex_replace(text, std::regex("CELLS"), std::to_string(static_cast<int>(cell_count_per_side)));
-  text = std::regex_replace(text, std::regex("COUNT"), std::to_string(count));
-  text = std::regex_replace(text, std::regex("IMPLICIT"), implicit_drag ? "true" : "false");
-  text = std::regex_replace(text, std::regex("MINIMUM"), std::to_string(minimum));
-  return text;
+std::string suspension_scene(bool implicit_drag, int count, int cells_per_side, double minimum = 0.1) {
+  test::BoxScene b;
+  b.viscosity = 0.1;
+  b.size = {1.0e-2, 1.0e-2, 1.0e-2};
+  b.cells = {cells_per_side, cells_per_side, cells_per_side};
+  b.templates = "    fine: {diameter: 1.0e-4, material: particle}";
+  b.insertion = fmt::format("    - {{template: fine, count: {}, region: {{low: [1.0e-3, 1.0e-3, 1.0e-3], high: [9.0e-3, 9.0e-3, 9.0e-3]}}}}", count);
+  b.time = "{step: 1.3889e-3, impact_velocity: 1.0e-3, end: 0.6944, output_interval: 0.1, force: true}";
+  b.coupling = fmt::format("  model: A\n  interval: 10\n  implicit_drag: {}\n  drag: {{law: schiller-naumann, voidage_correction: false}}\n"
+                           "  voidage: {{method: centre, minimum: {}}}", implicit_drag, minimum);
+  return test::box_scene_text(b);
 }
 }  // namespace
 
@@ -137,37 +110,14 @@ TEST(CoupledStiff, ABedPackedToTheFloorCountsTheFlooredCellsAndStaysFinite) {
 TEST(CoupledStiff, AClumpLargerThanItsCellsStaysFiniteAndTheCellsHoldItsVolume) {
   // the 12-sphere torus (8 mm across) of studies/clumps in 2 mm cells, falling in water under the clump model
   const std::string clump = std::string(CLUMPFLOW_SOURCE_DIR) + "/studies/clumps/torus_12spheres.txt";
-  const std::string text = R"(
-fluid: {density: 1000, viscosity: 1.0e-3}
-grid:
-  x: {low: 0, high: 0.02, cells: 10}
-  y: {low: 0, high: 0.02, cells: 10}
-  z: {low: 0, high: 0.04, cells: 20}
-boundaries:
-  x-: {type: wall}
-  x+: {type: wall}
-  y-: {type: wall}
-  y+: {type: wall}
-  z-: {type: wall}
-  z+: {type: wall}
-dem:
-  materials:
-    particle: {youngs_modulus: 5.0e6, poisson_ratio: 0.45, density: 2500, restitution: 0.3, friction: 0.5}
-    wall: {youngs_modulus: rigid, poisson_ratio: 0.45, restitution: 0.3, friction: 0.5}
-  templates:
-    torus: {clump: )" + clump + R"(, material: particle}
-  walls:
-    box: {type: box, low: [0, 0, 0], high: [0.02, 0.02, 0.04], material: wall}
-  insertion:
-    - {template: torus, count: 1, region: {low: [0.005, 0.005, 0.025], high: [0.015, 0.015, 0.035]}}
-  gravity: [0, 0, -9.81]
-  time: {step: 1.0e-5, impact_velocity: 0.5, end: 0.02, output_interval: 0.01}
-coupling:
-  model: A
-  interval: 10
-  drag: {law: lohse-palzer}
-  voidage: {method: divided, minimum: 0.1}
-)";
+  test::BoxScene b;
+  b.size = {0.02, 0.02, 0.04};
+  b.cells = {10, 10, 20};
+  b.templates = "    torus: {clump: " + clump + ", material: particle}";
+  b.insertion = "    - {template: torus, count: 1, region: {low: [0.005, 0.005, 0.025], high: [0.015, 0.015, 0.035]}}";
+  b.time = "{step: 1.0e-5, impact_velocity: 0.5, end: 0.02, output_interval: 0.01}";
+  b.coupling = "  model: A\n  interval: 10\n  drag: {law: lohse-palzer}\n  voidage: {method: divided, minimum: 0.1}";
+  const std::string text = test::box_scene_text(b);
   test::CoupledRig rig(text, "big torus");
   const double volume = rig.engine.clump_template(0).volume;
   const auto start = rig.solver.start();
