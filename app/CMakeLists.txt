@@ -8,10 +8,11 @@ add_executable(clumpflow
   commands/drag_command.cpp
   commands/dem_command.cpp
   commands/ibm_command.cpp
+  commands/unresolved_command.cpp
   commands/study_aoa_sweep_command.cpp
 )
 target_include_directories(clumpflow PRIVATE .)
-target_link_libraries(clumpflow PRIVATE clumpflow::options clumpflow::geometry clumpflow::drag_report clumpflow::dem_run clumpflow::ibm clumpflow::study_drivers CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(clumpflow PRIVATE clumpflow::options clumpflow::geometry clumpflow::drag_report clumpflow::dem_run clumpflow::ibm clumpflow::unresolved clumpflow::study_drivers CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 target_compile_definitions(clumpflow PRIVATE
   CLUMPFLOW_VERSION="${PROJECT_VERSION}"
   CLUMPFLOW_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts")

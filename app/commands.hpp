@@ -28,6 +28,9 @@ Command register_dem(CLI::App& app);
 /// `clumpflow ibm SCENE.yaml [-o DIR] [PETSc options]`
 Command register_ibm(CLI::App& app);
 
+/// `clumpflow unresolved SCENE.yaml [-o DIR] [--resume | --overwrite] [PETSc options]`
+Command register_unresolved(CLI::App& app);
+
 /// `clumpflow study aoa-sweep STUDY.yaml [-o DIR] [PETSc options]`
 Command register_study_aoa_sweep(CLI::App& study);
 

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
       app::register_drag(app),
       app::register_dem(app),
       app::register_ibm(app),
+      app::register_unresolved(app),
       app::register_study_aoa_sweep(*study),
   };
 

@@ -5,8 +5,12 @@
 #include <petscdmda.h>
 #include <petscviewerhdf5.h>
 
+#include <set>
+#include <stdexcept>
+
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/petsc_check.hpp"
+#include "clumpflow/flow/face_loops.hpp"
 #include "clumpflow/flow/stag_arrays.hpp"
 
 namespace clumpflow::flow {
@@ -24,6 +28,17 @@ DM make_cell_da(const StaggeredLayout& layout, PetscInt dof) {
                                ranks[2], dof, 0, ranges[0], ranges[1], ranges[2], &da));
   CLUMPFLOW_PETSC(DMSetUp(da));
   return da;
+}
+
+std::size_t owned_cell_count(const StaggeredLayout& layout) {
+  const auto& o = layout.owned();
+  return static_cast<std::size_t>(o.count[0] * o.count[1] * o.count[2]);
+}
+
+/// Position of cell c in the owned-cell order i + n_i (j + n_j k).
+std::size_t owned_position(const StaggeredLayout& layout, const Index3& c) {
+  const auto& o = layout.owned();
+  return static_cast<std::size_t>((c[0] - o.begin[0]) + o.count[0] * ((c[1] - o.begin[1]) + o.count[1] * (c[2] - o.begin[2])));
 }
 
 /// The face coordinates of one axis as a Vec held on rank 0, named for the HDF5 dataset.
@@ -46,77 +61,121 @@ void view_axis(const StaggeredLayout& layout, int a, const char* name, PetscView
   CLUMPFLOW_PETSC(VecDestroy(&v));
 }
 
-std::string xdmf_text(const StaggeredLayout& layout, const std::string& h5_name, double time) {
+/// One field through a DMDA vector of its dof, into the open viewer.
+void view_field(const StaggeredLayout& layout, const CellField& field, PetscViewer viewer) {
+  if (field.components != 1 && field.components != 3) throw std::invalid_argument("cell field '" + field.name + "': 1 or 3 components");
+  const std::size_t dof = static_cast<std::size_t>(field.components);
+  if (field.values.size() != dof * owned_cell_count(layout))
+    throw std::invalid_argument(fmt::format("cell field '{}': {} values for {} owned cells of {} components", field.name, field.values.size(),
+                                            owned_cell_count(layout), dof));
+  DM da = make_cell_da(layout, field.components);
+  Vec v = nullptr;
+  CLUMPFLOW_PETSC(DMCreateGlobalVector(da, &v));
+  {
+    PetscScalar**** array = nullptr;
+    CLUMPFLOW_PETSC(DMDAVecGetArrayDOF(da, v, &array));
+    for_each_owned_cell(layout, [&](const Index3& c) {
+      const std::size_t at = dof * owned_position(layout, c);
+      for (std::size_t q = 0; q < dof; ++q) array[c[2]][c[1]][c[0]][q] = field.values[at + q];
+    });
+    CLUMPFLOW_PETSC(DMDAVecRestoreArrayDOF(da, v, &array));
+  }
+  CLUMPFLOW_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), field.name.c_str()));
+  CLUMPFLOW_PETSC(VecView(v, viewer));
+  CLUMPFLOW_PETSC(VecDestroy(&v));
+  CLUMPFLOW_PETSC(DMDestroy(&da));
+}
+
+std::string grid_text(const StaggeredLayout& layout, const CellFieldFile& file, const std::string& name, const std::string& indent) {
   const auto nx = layout.cells(0), ny = layout.cells(1), nz = layout.cells(2);
   auto item = [&](const std::string& dims, const std::string& dataset) {
-    return fmt::format("        <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/{}</DataItem>\n", dims, h5_name,
-                       dataset);
+    return fmt::format("{}    <DataItem Dimensions=\"{}\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">{}:/{}</DataItem>\n", indent, dims,
+                       file.file_name, dataset);
   };
-  std::string text = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n    <Grid Name=\"flow\" GridType=\"Uniform\">\n";
-  text += fmt::format("      <Time Value=\"{:.10g}\"/>\n", time);
-  text += fmt::format("      <Topology TopologyType=\"3DRectMesh\" Dimensions=\"{} {} {}\"/>\n", nz + 1, ny + 1, nx + 1);
-  text += "      <Geometry GeometryType=\"VXVYVZ\">\n";
+  std::string text = fmt::format("{}<Grid Name=\"{}\" GridType=\"Uniform\">\n", indent, name);
+  text += fmt::format("{}  <Time Value=\"{:.10g}\"/>\n", indent, file.time);
+  text += fmt::format("{}  <Topology TopologyType=\"3DRectMesh\" Dimensions=\"{} {} {}\"/>\n", indent, nz + 1, ny + 1, nx + 1);
+  text += indent + "  <Geometry GeometryType=\"VXVYVZ\">\n";
   text += item(std::to_string(nx + 1), "x_faces") + item(std::to_string(ny + 1), "y_faces") + item(std::to_string(nz + 1), "z_faces");
-  text += "      </Geometry>\n      <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Cell\">\n";
-  text += item(fmt::format("{} {} {} 3", nz, ny, nx), "velocity");
-  text += "      </Attribute>\n      <Attribute Name=\"pressure\" AttributeType=\"Scalar\" Center=\"Cell\">\n";
-  text += item(fmt::format("{} {} {}", nz, ny, nx), "pressure");
-  text += "      </Attribute>\n    </Grid>\n  </Domain>\n</Xdmf>\n";
+  text += indent + "  </Geometry>\n";
+  for (const auto& [field, components] : file.fields) {
+    text += fmt::format("{}  <Attribute Name=\"{}\" AttributeType=\"{}\" Center=\"Cell\">\n", indent, field, components == 3 ? "Vector" : "Scalar");
+    text += item(components == 3 ? fmt::format("{} {} {} 3", nz, ny, nx) : fmt::format("{} {} {}", nz, ny, nx), field);
+    text += indent + "  </Attribute>\n";
+  }
+  text += indent + "</Grid>\n";
   return text;
 }
 
 }  // namespace
 
-void write_cell_fields(const StaggeredLayout& layout, Vec velocity, Vec pressure, const std::filesystem::path& directory,
-                       const std::string& stem, double time) {
-  DM vector_da = make_cell_da(layout, 3), scalar_da = make_cell_da(layout, 1);
-  Vec cell_velocity = nullptr, cell_pressure = nullptr;
-  CLUMPFLOW_PETSC(DMCreateGlobalVector(vector_da, &cell_velocity));
-  CLUMPFLOW_PETSC(DMCreateGlobalVector(scalar_da, &cell_pressure));
-  const auto& owned = layout.owned();
-  {
-    const StagArrayRead faces(layout.face_dm(), velocity);
-    const StagArrayRead cells(layout.cell_dm(), pressure);
-    PetscScalar**** u = nullptr;
-    PetscScalar*** p = nullptr;
-    CLUMPFLOW_PETSC(DMDAVecGetArrayDOF(vector_da, cell_velocity, &u));
-    CLUMPFLOW_PETSC(DMDAVecGetArray(scalar_da, cell_pressure, &p));
-    const auto f = faces.get();
-    for (PetscInt k = owned.begin[2]; k < owned.begin[2] + owned.count[2]; ++k)
-      for (PetscInt j = owned.begin[1]; j < owned.begin[1] + owned.count[1]; ++j)
-        for (PetscInt i = owned.begin[0]; i < owned.begin[0] + owned.count[0]; ++i) {
-          u[k][j][i][0] = 0.5 * (f[k][j][i][layout.face_slot(0)] + f[k][j][i + 1][layout.face_slot(0)]);
-          u[k][j][i][1] = 0.5 * (f[k][j][i][layout.face_slot(1)] + f[k][j + 1][i][layout.face_slot(1)]);
-          u[k][j][i][2] = 0.5 * (f[k][j][i][layout.face_slot(2)] + f[k + 1][j][i][layout.face_slot(2)]);
-          p[k][j][i] = cells.get()[k][j][i][layout.cell_slot()];
-        }
-    CLUMPFLOW_PETSC(DMDAVecRestoreArrayDOF(vector_da, cell_velocity, &u));
-    CLUMPFLOW_PETSC(DMDAVecRestoreArray(scalar_da, cell_pressure, &p));
-  }
+CellField face_mean_field(const StaggeredLayout& layout, Vec faces, std::string name) {
+  CellField field{std::move(name), 3, std::vector<double>(3 * owned_cell_count(layout))};
+  const StagArrayRead array(layout.face_dm(), faces);
+  const auto f = array.get();
+  for_each_owned_cell(layout, [&](const Index3& c) {
+    double* out = &field.values[3 * owned_position(layout, c)];
+    const auto [i, j, k] = c;
+    out[0] = 0.5 * (f[k][j][i][layout.face_slot(0)] + f[k][j][i + 1][layout.face_slot(0)]);
+    out[1] = 0.5 * (f[k][j][i][layout.face_slot(1)] + f[k][j + 1][i][layout.face_slot(1)]);
+    out[2] = 0.5 * (f[k][j][i][layout.face_slot(2)] + f[k + 1][j][i][layout.face_slot(2)]);
+  });
+  return field;
+}
+
+CellField cell_scalar_field(const StaggeredLayout& layout, Vec cells, std::string name, double scale) {
+  CellField field{std::move(name), 1, std::vector<double>(owned_cell_count(layout))};
+  const StagArrayRead array(layout.cell_dm(), cells);
+  for_each_owned_cell(layout, [&](const Index3& c) {
+    field.values[owned_position(layout, c)] = scale * array.get()[c[2]][c[1]][c[0]][layout.cell_slot()];
+  });
+  return field;
+}
+
+void write_cell_field_file(const StaggeredLayout& layout, std::span<const CellField> fields, const std::filesystem::path& path) {
+  std::set<std::string> names = {"x_faces", "y_faces", "z_faces"};
+  for (const CellField& field : fields)
+    if (!names.insert(field.name).second) throw std::invalid_argument("cell field '" + field.name + "' named twice or as a face axis");
   MPI_Comm comm = PetscObjectComm(reinterpret_cast<PetscObject>(layout.cell_dm()));
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
-  const auto final_h5 = directory / (stem + ".h5");
-  const auto temporary_h5 = directory / (stem + ".h5.tmp");
+  const auto temporary = std::filesystem::path(path.string() + ".tmp");
   PetscViewer viewer = nullptr;
-  CLUMPFLOW_PETSC(PetscViewerHDF5Open(comm, temporary_h5.c_str(), FILE_MODE_WRITE, &viewer));
-  CLUMPFLOW_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(cell_velocity), "velocity"));
-  CLUMPFLOW_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(cell_pressure), "pressure"));
-  CLUMPFLOW_PETSC(VecView(cell_velocity, viewer));
-  CLUMPFLOW_PETSC(VecView(cell_pressure, viewer));
+  CLUMPFLOW_PETSC(PetscViewerHDF5Open(comm, temporary.c_str(), FILE_MODE_WRITE, &viewer));
+  for (const CellField& field : fields) view_field(layout, field, viewer);
   view_axis(layout, 0, "x_faces", viewer);
   view_axis(layout, 1, "y_faces", viewer);
   view_axis(layout, 2, "z_faces", viewer);
   CLUMPFLOW_PETSC(PetscViewerDestroy(&viewer));
-  CLUMPFLOW_PETSC(VecDestroy(&cell_velocity));
-  CLUMPFLOW_PETSC(VecDestroy(&cell_pressure));
-  CLUMPFLOW_PETSC(DMDestroy(&vector_da));
-  CLUMPFLOW_PETSC(DMDestroy(&scalar_da));
-  if (rank == 0) {
-    std::filesystem::rename(temporary_h5, final_h5);
-    write_text_atomically(directory / (stem + ".xdmf"), xdmf_text(layout, final_h5.filename().string(), time));
-  }
+  if (rank == 0) std::filesystem::rename(temporary, path);
   CLUMPFLOW_PETSC(MPI_Barrier(comm));
+}
+
+std::string cell_fields_xdmf(const StaggeredLayout& layout, std::span<const CellFieldFile> files, bool temporal) {
+  std::string text = "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n";
+  if (!temporal && files.size() == 1) {
+    text += grid_text(layout, files.front(), "flow", "    ");
+  } else {
+    text += "    <Grid Name=\"flow\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (std::size_t k = 0; k < files.size(); ++k) text += grid_text(layout, files[k], fmt::format("flow_{:06d}", k), "      ");
+    text += "    </Grid>\n";
+  }
+  text += "  </Domain>\n</Xdmf>\n";
+  return text;
+}
+
+void write_cell_fields(const StaggeredLayout& layout, Vec velocity, Vec pressure, const std::filesystem::path& directory,
+                       const std::string& stem, double time) {
+  const std::vector<CellField> fields = {face_mean_field(layout, velocity, "velocity"), cell_scalar_field(layout, pressure, "pressure")};
+  const auto h5 = directory / (stem + ".h5");
+  write_cell_field_file(layout, fields, h5);
+  int rank = 0;
+  MPI_Comm_rank(PetscObjectComm(reinterpret_cast<PetscObject>(layout.cell_dm())), &rank);
+  if (rank == 0) {
+    const CellFieldFile file{h5.filename().string(), time, {{"velocity", 3}, {"pressure", 1}}};
+    write_text_atomically(directory / (stem + ".xdmf"), cell_fields_xdmf(layout, std::span(&file, 1), false));
+  }
+  CLUMPFLOW_PETSC(MPI_Barrier(PetscObjectComm(reinterpret_cast<PetscObject>(layout.cell_dm()))));
 }
 
 }  // namespace clumpflow::flow

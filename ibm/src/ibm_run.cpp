@@ -17,6 +17,7 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/core/on_root.hpp"
+#include "clumpflow/core/petsc_session.hpp"
 #include "clumpflow/core/progress.hpp"
 #include "clumpflow/core/run_folder.hpp"
 #include "clumpflow/core/run_summary.hpp"
@@ -46,28 +47,6 @@ int world_rank() {
   int rank = 0;
   MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
   return rank;
-}
-
-/// Unused PETSc options are bad input (a misspelt -ibm_pressure_ksp_typ would otherwise be ignored).
-void refuse_unused_petsc_options() {
-  PetscInt count = 0;
-  char** names = nullptr;
-  char** values = nullptr;
-  CLUMPFLOW_PETSC(PetscOptionsLeftGet(nullptr, &count, &names, &values));
-  std::string name, value;
-  if (count > 0) name = names[0], value = values[0] ? values[0] : "";
-  CLUMPFLOW_PETSC(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
-  if (!name.empty()) {
-    throw_input_error("command line", "-" + name, value, "a PETSc option this run uses (prefixes ibm_pressure_, ibm_velocity_; see docs/flow.md)");
-  }
-}
-
-std::string petsc_options_used() {
-  char* all = nullptr;
-  CLUMPFLOW_PETSC(PetscOptionsGetAll(nullptr, &all));
-  std::string text = all ? all : "";
-  CLUMPFLOW_PETSC(PetscFree(all));
-  return text;
 }
 
 Json estimate_json(const CoefficientEstimate& e) {
@@ -140,7 +119,7 @@ RunStatus run_ibm_scene(const IbmScene& scene, const IbmRunOptions& options) {
   const double earliest_end = std::max(measured_from, scene.end.minimum_time);
   const Eigen::Vector3d cv_offset = Eigen::Vector3d::Constant(grid.margin - 2.0 * grid.spacing);  // 2 h clear of kernels and box edge
   ControlVolumeForce control_volume(layout, body.extent_low - cv_offset, body.extent_high + cv_offset, nu);
-  refuse_unused_petsc_options();
+  refuse_unused_petsc_options("a PETSc option this run uses (prefixes ibm_pressure_, ibm_velocity_; see docs/flow.md)");
 
   // the folder was checked at the start; now its old run goes (--overwrite) or its temporaries (--resume)
   on_root_for_all(PETSC_COMM_WORLD, [&] { resumed ? folder.prepare_resume("checkpoint.h5") : folder.prepare_new_run(options.overwrite); });

@@ -1,7 +1,7 @@
 # A settling sphere: one sphere (d = 100 µm, ρ_p = 3000 kg/m³) released at rest in a quiescent fluid (ρ = 10 kg/m³,
 # μ = 1e-4 Pa s, so ν = 1e-5 m²/s), the particle and fluid of CFDEMcoupling's settlingTestMPI tutorial, in a small
 # box of walls with cells of 4 particle diameters.
-# Run (once the command exists, issue 18):  clumpflow unresolved studies/unresolved/settling_sphere.yaml
+# Run:  clumpflow unresolved studies/unresolved/settling_sphere.yaml   (5000 fluid steps; see docs/unresolved.md, "Cost")
 # Schema: docs/unresolved_scene.md. SI units.
 #
 # Expected (Schiller-Naumann with buoyancy, single sphere, no wall hindrance): terminal velocity v_t = 0.1373 m/s at
@@ -75,4 +75,4 @@ coupling:
     minimum: 0.1
 
 output:
-  fields: 0.01                 # s between field outputs (velocity, pressure, ε)
+  fields: 0.01                 # s between field outputs (velocity, pressure, ε, exchange force)

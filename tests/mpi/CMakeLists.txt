@@ -20,3 +20,12 @@ set_tests_properties(ibm_command_ranks_agree PROPERTIES LABELS mpi TIMEOUT 600
 clumpflow_add_mpi_gtest(unresolved_mpi_tests unresolved_two_ranks mpi 2 300
   SOURCES fluid_fraction_ranks_test.cpp
   LIBS clumpflow::unresolved)
+
+# `clumpflow unresolved` on 1 and 2 ranks gives the same settling trajectory (the test starts mpiexec itself).
+clumpflow_add_gtest(unresolved_ranks_cli_tests mpi
+  SOURCES unresolved_ranks_test.cpp
+  LIBS clumpflow::dem_run clumpflow::core_hdf5
+  PROPERTIES TIMEOUT 600)
+find_program(CLUMPFLOW_MPIEXEC NAMES mpiexec mpirun REQUIRED)
+target_compile_definitions(unresolved_ranks_cli_tests PRIVATE CLUMPFLOW_BINARY="$<TARGET_FILE:clumpflow>" CLUMPFLOW_MPIEXEC="${CLUMPFLOW_MPIEXEC}")
+add_dependencies(unresolved_ranks_cli_tests clumpflow)

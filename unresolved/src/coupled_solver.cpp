@@ -88,6 +88,13 @@ FluidFractionReport CoupledSolver::start() {
   return fraction_model_.compute(footprints_, sphere_volumes_, fraction_);
 }
 
+FluidFractionReport CoupledSolver::particles_changed() { return start(); }
+
+void CoupledSolver::resume(Vec fraction) {
+  rebuild_footprints();
+  CLUMPFLOW_PETSC(VecCopy(fraction, fraction_));
+}
+
 // Σ_c w_sc X_c at every sphere, added over the ranks, divided by the weight inside the domain
 void CoupledSolver::sample(SphereSamples& out) const {
   transfer_.to_cells(fluid_->velocity(), out.cell_velocity);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // output: field and probe intervals and the start of time averaging, resolved to whole fluid steps, and the DEM
-// block's checkpoint interval in fluid steps (a checkpoint holds the coupled state, so it falls on a fluid step).
+// block's checkpoint and snapshot intervals in fluid steps (a checkpoint holds the coupled state, so it falls on a fluid
+// step; so do the particle snapshots).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -29,6 +30,7 @@ void read_output(const std::optional<SceneNode>& output, UnresolvedScene& scene)
   const auto per_fluid_step = static_cast<std::uint64_t>(scene.coupling.interval);
   spec.fluid_steps_per_checkpoint =
       std::max<std::uint64_t>(1, (run.steps_per_checkpoint + per_fluid_step / 2) / per_fluid_step);  // rounded
+  spec.fluid_steps_per_snapshot = std::max<std::uint64_t>(1, (run.steps_per_output + per_fluid_step / 2) / per_fluid_step);
   if (!output) return;
   output->allow_only({"fields", "probes", "average_from"});
   if (const auto fields = output->optional("fields")) {

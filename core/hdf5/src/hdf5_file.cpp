@@ -98,6 +98,14 @@ File File::open_read_only(const std::filesystem::path& path) {
   return File(id, path);
 }
 
+File File::open_read_write(const std::filesystem::path& path) {
+  silence_hdf5_errors();
+  if (!std::filesystem::is_regular_file(path)) throw std::runtime_error(fmt::format("{}: no such file", path.string()));
+  const hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (id < 0) throw std::runtime_error(fmt::format("{}: not a writable HDF5 file", path.string()));
+  return File(id, path);
+}
+
 File::File(File&& other) noexcept : handle_(other.handle_), path_(std::move(other.path_)) { other.handle_ = -1; }
 
 File& File::operator=(File&& other) noexcept {

@@ -62,7 +62,9 @@ std::vector<dem::ContactHistoryStore::Entry> read_contacts(const hdf5::File& fil
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& path, const dem::EngineState& state, const RunRecord& run) {
+void write_engine_state(hdf5::File& file, const std::string& group, const dem::EngineState& state) {
+  const auto at = [&](const std::string& name) { return group == "/" ? name : group + "/" + name; };
+  if (group != "/") file.create_group(group);
   const dem::Particles& p = state.particles;
   const std::size_t n = p.size();
   std::vector<std::int64_t> templates(n);
@@ -73,6 +75,64 @@ void write_checkpoint(const std::filesystem::path& path, const dem::EngineState&
     const Eigen::Quaterniond& q = p.orientation[i];
     orientations.insert(orientations.end(), {q.w(), q.x(), q.y(), q.z()});
   }
+  file.set_attribute(group, "time", state.time);
+  file.set_attribute(group, "step_count", state.step_count);
+  file.set_attribute(group, "next_id", state.next_id);
+  file.set_attribute(group, "elastic_energy", state.elastic_energy);
+  file.write(at("particles/id"), std::span<const std::uint64_t>(p.id));
+  file.write(at("particles/template"), std::span<const std::int64_t>(templates));
+  file.write(at("particles/position"), std::span<const double>(flatten(p.position)), {n, 3});
+  file.write(at("particles/orientation"), std::span<const double>(orientations), {n, 4});
+  file.write(at("particles/velocity"), std::span<const double>(flatten(p.velocity)), {n, 3});
+  file.write(at("particles/angular_momentum"), std::span<const double>(flatten(p.angular_momentum)), {n, 3});
+  file.write(at("particles/angular_velocity"), std::span<const double>(flatten(p.angular_velocity)), {n, 3});
+  file.write(at("particles/force"), std::span<const double>(flatten(p.force)), {n, 3});
+  file.write(at("particles/torque"), std::span<const double>(flatten(p.torque)), {n, 3});
+  write_contacts(file, at("contacts/spheres"), state.sphere_contacts);
+  write_contacts(file, at("contacts/walls"), state.wall_contacts);
+}
+
+dem::EngineState read_engine_state(const hdf5::File& file, const std::string& group) {
+  const auto at = [&](const std::string& name) { return group == "/" ? name : group + "/" + name; };
+  const std::string& path = file.path().string();
+  dem::EngineState state;
+  state.time = file.double_attribute(group, "time");
+  state.step_count = file.uint64_attribute(group, "step_count");
+  state.next_id = file.uint64_attribute(group, "next_id");
+  state.elastic_energy = file.double_attribute(group, "elastic_energy");
+  const auto ids = file.read_uint64(at("particles/id")).values;
+  const auto templates = file.read_int64(at("particles/template")).values;
+  const std::size_t n = ids.size();
+  const auto orientation = file.read_doubles(at("particles/orientation"));
+  if (templates.size() != n || orientation.shape != std::vector<std::size_t>{n, 4})
+    throw std::runtime_error(fmt::format("{}: particle arrays differ in length", path));
+  const auto position = vectors_of(file, at("particles/position"), n);
+  const auto velocity = vectors_of(file, at("particles/velocity"), n);
+  const auto angular_momentum = vectors_of(file, at("particles/angular_momentum"), n);
+  const auto angular_velocity = vectors_of(file, at("particles/angular_velocity"), n);
+  const auto force = vectors_of(file, at("particles/force"), n);
+  const auto torque = vectors_of(file, at("particles/torque"), n);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (templates[i] < 0) throw std::runtime_error(fmt::format("{}: negative template index", path));
+    dem::ParticleState particle;
+    particle.id = ids[i];
+    particle.template_index = static_cast<std::size_t>(templates[i]);
+    particle.position = position[i];
+    const double* q = &orientation.values[4 * i];
+    particle.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    particle.velocity = velocity[i];
+    particle.angular_momentum = angular_momentum[i];
+    const std::size_t index = state.particles.push_back(particle);
+    state.particles.angular_velocity[index] = angular_velocity[i];
+    state.particles.force[index] = force[i];
+    state.particles.torque[index] = torque[i];
+  }
+  state.sphere_contacts = read_contacts(file, at("contacts/spheres"));
+  state.wall_contacts = read_contacts(file, at("contacts/walls"));
+  return state;
+}
+
+void write_checkpoint(const std::filesystem::path& path, const dem::EngineState& state, const RunRecord& run) {
   const std::size_t k = run.snapshots.size();
   std::vector<std::uint64_t> snapshot_step(k);
   std::vector<double> snapshot_time(k);
@@ -82,36 +142,19 @@ void write_checkpoint(const std::filesystem::path& path, const dem::EngineState&
     snapshot_time[s] = run.snapshots[s].time;
     snapshot_spheres[s] = static_cast<std::int64_t>(run.snapshots[s].sphere_count);
   }
-  std::vector<std::uint64_t> counters;
-  for (const dem::RateInsertionCounters& c : run.rate_insertions) counters.insert(counters.end(), {c.batches, c.requested, c.placed});
   const dem::EnergyReport& e = run.initial_energy;
   const std::vector<double> initial_energy = {e.translational, e.rotational, e.gravitational, e.elastic};
 
   hdf5::write_atomically(path, [&](hdf5::File& file) {
     file.set_attribute("/", "format", kFormat);
-    file.set_attribute("/", "time", state.time);
-    file.set_attribute("/", "step_count", state.step_count);
-    file.set_attribute("/", "next_id", state.next_id);
-    file.set_attribute("/", "elastic_energy", state.elastic_energy);
+    write_engine_state(file, "/", state);
     file.set_attribute("/", "wall_seconds", run.wall_seconds);
     file.set_attribute("/", "scene_fingerprint", std::string_view(run.scene_fingerprint));
-    file.write("particles/id", std::span<const std::uint64_t>(p.id));
-    file.write("particles/template", std::span<const std::int64_t>(templates));
-    file.write("particles/position", std::span<const double>(flatten(p.position)), {n, 3});
-    file.write("particles/orientation", std::span<const double>(orientations), {n, 4});
-    file.write("particles/velocity", std::span<const double>(flatten(p.velocity)), {n, 3});
-    file.write("particles/angular_momentum", std::span<const double>(flatten(p.angular_momentum)), {n, 3});
-    file.write("particles/angular_velocity", std::span<const double>(flatten(p.angular_velocity)), {n, 3});
-    file.write("particles/force", std::span<const double>(flatten(p.force)), {n, 3});
-    file.write("particles/torque", std::span<const double>(flatten(p.torque)), {n, 3});
-    write_contacts(file, "contacts/spheres", state.sphere_contacts);
-    write_contacts(file, "contacts/walls", state.wall_contacts);
     file.write("run/snapshot_step", std::span<const std::uint64_t>(snapshot_step));
     file.write("run/snapshot_time", std::span<const double>(snapshot_time));
     file.write("run/snapshot_sphere_count", std::span<const std::int64_t>(snapshot_spheres));
     file.write("run/initial_energy", std::span<const double>(initial_energy));
-    if (!counters.empty())
-      file.write("run/rate_insertion_counters", std::span<const std::uint64_t>(counters), {run.rate_insertions.size(), 3});
+    write_rate_insertion_counters(file, "run/rate_insertion_counters", run.rate_insertions);
   });
 }
 
@@ -121,40 +164,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     if (file.string_attribute("/", "format") != kFormat)
       throw std::runtime_error(fmt::format("{}: format is not '{}'", path.string(), kFormat));
     Checkpoint checkpoint;
-    dem::EngineState& state = checkpoint.state;
-    state.time = file.double_attribute("/", "time");
-    state.step_count = file.uint64_attribute("/", "step_count");
-    state.next_id = file.uint64_attribute("/", "next_id");
-    state.elastic_energy = file.double_attribute("/", "elastic_energy");
-    const auto ids = file.read_uint64("particles/id").values;
-    const auto templates = file.read_int64("particles/template").values;
-    const std::size_t n = ids.size();
-    const auto orientation = file.read_doubles("particles/orientation");
-    if (templates.size() != n || orientation.shape != std::vector<std::size_t>{n, 4})
-      throw std::runtime_error(fmt::format("{}: particle arrays differ in length", path.string()));
-    const auto position = vectors_of(file, "particles/position", n);
-    const auto velocity = vectors_of(file, "particles/velocity", n);
-    const auto angular_momentum = vectors_of(file, "particles/angular_momentum", n);
-    const auto angular_velocity = vectors_of(file, "particles/angular_velocity", n);
-    const auto force = vectors_of(file, "particles/force", n);
-    const auto torque = vectors_of(file, "particles/torque", n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (templates[i] < 0) throw std::runtime_error(fmt::format("{}: negative template index", path.string()));
-      dem::ParticleState particle;
-      particle.id = ids[i];
-      particle.template_index = static_cast<std::size_t>(templates[i]);
-      particle.position = position[i];
-      const double* q = &orientation.values[4 * i];
-      particle.orientation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-      particle.velocity = velocity[i];
-      particle.angular_momentum = angular_momentum[i];
-      const std::size_t index = state.particles.push_back(particle);
-      state.particles.angular_velocity[index] = angular_velocity[i];
-      state.particles.force[index] = force[i];
-      state.particles.torque[index] = torque[i];
-    }
-    state.sphere_contacts = read_contacts(file, "contacts/spheres");
-    state.wall_contacts = read_contacts(file, "contacts/walls");
+    checkpoint.state = read_engine_state(file, "/");
 
     RunRecord& run = checkpoint.run;
     run.scene_fingerprint = file.string_attribute("/", "scene_fingerprint");
@@ -169,17 +179,29 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
     const auto energy = file.read_doubles("run/initial_energy").values;
     if (energy.size() != 4) throw std::runtime_error(fmt::format("{}: initial_energy is not 4 values", path.string()));
     run.initial_energy = {energy[0], energy[1], energy[2], energy[3]};
-    if (file.exists("run/rate_insertion_counters")) {
-      const auto counters = file.read_uint64("run/rate_insertion_counters");
-      if (counters.shape.size() != 2 || counters.shape[1] != 3)
-        throw std::runtime_error(fmt::format("{}: rate_insertion_counters is not k × 3", path.string()));
-      for (std::size_t k = 0; k < counters.shape[0]; ++k)
-        run.rate_insertions.push_back({counters.values[3 * k], counters.values[3 * k + 1], counters.values[3 * k + 2]});
-    }
+    run.rate_insertions = read_rate_insertion_counters(file, "run/rate_insertion_counters");
     return checkpoint;
   } catch (const std::runtime_error& error) {
     throw_input_error(path.string(), "", error.what(), "a clumpflow DEM checkpoint (checkpoint.h5 of an earlier run)");
   }
+}
+
+std::vector<dem::RateInsertionCounters> read_rate_insertion_counters(const hdf5::File& file, const std::string& dataset) {
+  std::vector<dem::RateInsertionCounters> result;
+  if (!file.exists(dataset)) return result;
+  const auto counters = file.read_uint64(dataset);
+  if (counters.shape.size() != 2 || counters.shape[1] != 3)
+    throw std::runtime_error(fmt::format("{}: {} is not k × 3", file.path().string(), dataset));
+  for (std::size_t k = 0; k < counters.shape[0]; ++k)
+    result.push_back({counters.values[3 * k], counters.values[3 * k + 1], counters.values[3 * k + 2]});
+  return result;
+}
+
+void write_rate_insertion_counters(hdf5::File& file, const std::string& dataset, const std::vector<dem::RateInsertionCounters>& counters) {
+  if (counters.empty()) return;
+  std::vector<std::uint64_t> flat;
+  for (const dem::RateInsertionCounters& c : counters) flat.insert(flat.end(), {c.batches, c.requested, c.placed});
+  file.write(dataset, std::span<const std::uint64_t>(flat), {counters.size(), 3});
 }
 
 }  // namespace clumpflow::dem_run

@@ -226,6 +226,7 @@ TEST(UnresolvedScene, DefaultsOfTheOptionalKeys) {
   EXPECT_EQ(scene.output.fluid_steps_per_field_output, 0u);
   EXPECT_DOUBLE_EQ(scene.output.probe_interval, 0.005);  // the DEM snapshot interval
   EXPECT_EQ(scene.output.fluid_steps_per_probe_row, 100u);
+  EXPECT_EQ(scene.output.fluid_steps_per_snapshot, 100u);  // the snapshots on the same fluid steps
   EXPECT_FALSE(scene.output.average_start.has_value());
   EXPECT_EQ(scene.coupling.fluid_steps, 2000u);
   EXPECT_EQ(read_unresolved_scene(write_scene(scene_with("law: gidaspow", "law: di-felice", text))).coupling.drag.voidage_correction,

@@ -68,6 +68,14 @@ class CoupledSolver {
   /// ε^0 from the particles as they are now (call once before the first step, and after a restore). Collective.
   FluidFractionReport start();
   CoupledStepReport step();
+  /// After particles were added (a rate insertion) or removed between two steps: the footprints and ε from the
+  /// particles as they are now, taken as ε^n of the next step, so the new particles enter the fluid without a
+  /// continuity source (the next step's (ε^(n+1) − ε^n)/Δt_f sees their motion, not their appearance; the velocity
+  /// field is not corrected for the volume they took). Call it after engine.prepare(). Collective.
+  FluidFractionReport particles_changed();
+  /// After a restore (the fluid's state and the engine's from a checkpoint): the footprints from the particles and
+  /// ε^n copied from `fraction` (the checkpoint's, a cell-DM vector), as the interrupted run had them. Collective.
+  void resume(Vec fraction);
 
   [[nodiscard]] flow::FractionalStep& fluid() { return *fluid_; }
   [[nodiscard]] const flow::FractionalStep& fluid() const { return *fluid_; }

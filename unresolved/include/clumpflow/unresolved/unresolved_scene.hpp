@@ -88,6 +88,7 @@ struct OutputSpec {
   std::uint64_t fluid_steps_per_field_output = 0;  ///< round(field_interval / fluid dt) >= 1, or 0 (only at the end)
   std::uint64_t fluid_steps_per_probe_row = 1;     ///< round(probe_interval / fluid dt) >= 1
   std::uint64_t fluid_steps_per_checkpoint = 1;    ///< the DEM block's checkpoint interval in whole fluid steps (>= 1)
+  std::uint64_t fluid_steps_per_snapshot = 1;      ///< the DEM block's output interval (particle snapshots) in whole fluid steps (>= 1)
 };
 
 struct UnresolvedScene {

@@ -29,6 +29,9 @@ class File {
   [[nodiscard]] static File create(const std::filesystem::path& path);
   /// Opens an existing file read-only. Throws std::runtime_error naming the path.
   [[nodiscard]] static File open_read_only(const std::filesystem::path& path);
+  /// Opens an existing file to add datasets and attributes (e.g. to a file another writer, PETSc's HDF5 viewer,
+  /// has written and closed). Throws std::runtime_error naming the path.
+  [[nodiscard]] static File open_read_write(const std::filesystem::path& path);
 
   File(File&& other) noexcept;
   File& operator=(File&& other) noexcept;

@@ -26,6 +26,28 @@ inline void refuse_non_finite_petsc_values(const std::vector<std::string>& petsc
   }
 }
 
+/// An option no solver read is bad input (a misspelt -ibm_pressure_ksp_typ would otherwise be ignored): call once
+/// every solver of the run has read its options. `expected` ends the message ("a PETSc option this run uses ...").
+inline void refuse_unused_petsc_options(const std::string& expected) {
+  PetscInt count = 0;
+  char** names = nullptr;
+  char** values = nullptr;
+  CLUMPFLOW_PETSC(PetscOptionsLeftGet(nullptr, &count, &names, &values));
+  std::string name, value;
+  if (count > 0) name = names[0], value = values[0] ? values[0] : "";
+  CLUMPFLOW_PETSC(PetscOptionsLeftRestore(nullptr, &count, &names, &values));
+  if (!name.empty()) throw_input_error("command line", "-" + name, value, expected);
+}
+
+/// Every PETSc option in force, as PETSc prints them (for summary.json).
+inline std::string petsc_options_used() {
+  char* all = nullptr;
+  CLUMPFLOW_PETSC(PetscOptionsGetAll(nullptr, &all));
+  std::string text = all ? all : "";
+  CLUMPFLOW_PETSC(PetscFree(all));
+  return text;
+}
+
 class PetscSession {
  public:
   explicit PetscSession(const std::vector<std::string>& petsc_arguments) {

@@ -20,6 +20,10 @@
 #include "clumpflow/dem/engine.hpp"
 #include "clumpflow/dem/rate_insertion.hpp"
 
+namespace clumpflow::hdf5 {
+class File;
+}
+
 namespace clumpflow::dem_run {
 
 struct SnapshotRecord {
@@ -46,5 +50,17 @@ void write_checkpoint(const std::filesystem::path& path, const dem::EngineState&
 
 /// Throws InputError naming the file when it is missing, unreadable or not a clumpflow DEM checkpoint.
 [[nodiscard]] Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+/// The engine's state in `group` of an open file ("/" for a DEM checkpoint): attributes time, step_count, next_id,
+/// elastic_energy on the group, and its particles/ and contacts/ as above, bit for bit. For a run that keeps more in
+/// the same file (the CFD-DEM run's checkpoint keeps it in "dem"). The group is created when it is not "/".
+void write_engine_state(hdf5::File& file, const std::string& group, const dem::EngineState& state);
+/// Throws std::runtime_error (naming the file) for a missing or inconsistent dataset.
+[[nodiscard]] dem::EngineState read_engine_state(const hdf5::File& file, const std::string& group);
+
+/// Rate-insertion counters as a k × 3 uint64 dataset (batches, requested, placed); none written when empty, and
+/// none read (an empty list) when the dataset is absent.
+void write_rate_insertion_counters(hdf5::File& file, const std::string& dataset, const std::vector<dem::RateInsertionCounters>& counters);
+[[nodiscard]] std::vector<dem::RateInsertionCounters> read_rate_insertion_counters(const hdf5::File& file, const std::string& dataset);
 
 }  // namespace clumpflow::dem_run

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// `clumpflow unresolved SCENE.yaml [-o DIR] [--resume | --overwrite] [--progress-interval S | --quiet] [PETSc options]`:
+// a coupled CFD-DEM run (docs/unresolved_scene.md, docs/unresolved.md "Run").
+#include <memory>
+
+#include "clumpflow/core/petsc_session.hpp"
+#include "clumpflow/core/run_folder.hpp"
+#include "clumpflow/unresolved/unresolved_run.hpp"
+#include "clumpflow/unresolved/unresolved_scene.hpp"
+#include "command_support.hpp"
+#include "commands.hpp"
+
+namespace clumpflow::app {
+namespace {
+
+struct UnresolvedCommandOptions {
+  std::string scene;
+  std::string output;
+  bool quiet = false;
+  bool resume = false;
+  bool overwrite = false;
+  double progress_interval = 2.0;
+};
+
+int run_unresolved_command(const UnresolvedCommandOptions& options, const std::vector<std::string>& extras) {
+  const auto scene = unresolved::read_unresolved_scene(options.scene);  // every key checked before PETSc starts
+  const PetscSession petsc(extras);
+  unresolved::UnresolvedRunOptions run;
+  run.output_directory = options.output.empty() ? default_run_folder(options.scene) : std::filesystem::path(options.output);
+  run.version = CLUMPFLOW_VERSION;
+  run.command_line = command_line();
+  run.progress_interval = options.quiet ? 0.0 : options.progress_interval;
+  run.resume = options.resume;
+  run.overwrite = options.overwrite;
+  return unresolved::run_unresolved_scene(scene, run) == unresolved::UnresolvedRunStatus::diverged ? 1 : 0;
+}
+
+}  // namespace
+
+Command register_unresolved(CLI::App& app) {
+  auto options = std::make_shared<UnresolvedCommandOptions>();
+  auto* command = app.add_subcommand(
+      "unresolved", "Run a CFD-DEM scene (volume-averaged fluid, DEM clumps): fields, snapshots, probes, checkpoints, summary.json; extra -options go to PETSc");
+  command->add_option("scene", options->scene, "Scene file (YAML; docs/unresolved_scene.md)")->required()->check(CLI::ExistingFile);
+  add_run_options(*command, options->output, options->resume, options->overwrite, options->progress_interval, options->quiet);
+  command->allow_extras();
+  return {command, [options, command] { return run_unresolved_command(*options, command->remaining()); }};
+}
+
+}  // namespace clumpflow::app
