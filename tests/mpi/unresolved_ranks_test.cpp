@@ -3,6 +3,8 @@
 // fluid steps) follows the same trajectory. Every rank runs the same DEM; the fluid is split by PETSc, so only the
 // order of the sums over cells and the multigrid's per-rank smoothing differ: with tight solver tolerances (pressure
 // 1e-12, viscous 1e-13) the particle state agrees to round-off. The differences are printed; 1e-12 relative is asserted.
+// On 2 ranks a run to 2 ms resumed to 5 ms is the straight 2-rank run bit for bit (the checkpoint's PETSc part is
+// written and read by both ranks).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,10 +20,10 @@
 namespace clumpflow::test {
 namespace {
 
-int run_ranks(int ranks, const std::string& scene, const std::string& out) {
+int run_ranks(int ranks, const std::string& scene, const std::string& out, const std::string& options = "") {
   const std::string command = std::string("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 ") + CLUMPFLOW_MPIEXEC + " -n " +
                               std::to_string(ranks) + " --oversubscribe " + CLUMPFLOW_BINARY + " unresolved " + scene + " -o " + out +
-                              " --quiet -unresolved_pressure_ksp_rtol 1e-12 -unresolved_velocity_ksp_rtol 1e-13 > " + out + ".log 2>&1";
+                              " --quiet -unresolved_pressure_ksp_rtol 1e-12 -unresolved_velocity_ksp_rtol 1e-13 " + options + " > " + out + ".log 2>&1";
   return std::system(command.c_str());
 }
 
@@ -54,6 +56,19 @@ TEST(UnresolvedRanks, TwoRanksGiveTheTrajectoryOfOne) {
   EXPECT_LT(worst_position, 1e-12);
   EXPECT_LT(worst_velocity, 1e-12);
   EXPECT_LT(worst_fall, 1e-12);
+
+  SettlingOptions shorter;
+  shorter.end = "0.002";
+  shorter.output = "output: {fields: 0.0025, average_from: 0.001}\n";  // averages started before the checkpoint
+  SettlingOptions longer = shorter;
+  longer.end = "0.005";
+  std::ofstream(scene) << settling_scene(longer);
+  ASSERT_EQ(run_ranks(2, scene, dir + "/straight"), 0);
+  std::ofstream(scene) << settling_scene(shorter);
+  ASSERT_EQ(run_ranks(2, scene, dir + "/staged"), 0);
+  std::ofstream(scene) << settling_scene(longer);
+  ASSERT_EQ(run_ranks(2, scene, dir + "/staged", "--resume"), 0);
+  EXPECT_EQ(checkpoint_difference(dir + "/straight/checkpoint.h5", dir + "/staged/checkpoint.h5"), "");
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ namespace clumpflow::unresolved::detail {
 namespace {
 
 constexpr long long kMaxCellsPerAxis = 100000;  // make_stretched_axis's bound on the uniform cells
+constexpr long long kMinCellsPerAxis = 2;       // PETSc's DMStag needs a stencil's width of cells on each axis
 
 flow::StretchedAxis read_axis(const SceneNode& node, bool& periodic) {
   node.require_map("axis keys, {low, high, cells} or {low, high, spacing, uniform: [a, b], max_stretch_ratio}");
@@ -27,7 +28,7 @@ flow::StretchedAxis read_axis(const SceneNode& node, bool& periodic) {
   spec.uniform_end = spec.domain_end;
   if (const auto cells = node.optional("cells")) {
     node.allow_only({"low", "high", "cells", "periodic"});
-    const long long count = cells->as_integer_at_least(1);
+    const long long count = cells->as_integer_at_least(kMinCellsPerAxis);
     if (count > kMaxCellsPerAxis) cells->fail(fmt::format("at most {} cells", kMaxCellsPerAxis));
     spec.spacing = length / static_cast<double>(count);
     spec.max_stretch_ratio = 1.0;
@@ -47,7 +48,10 @@ flow::StretchedAxis read_axis(const SceneNode& node, bool& periodic) {
     if (const auto ratio = node.optional("max_stretch_ratio")) spec.max_stretch_ratio = ratio->as_number_in(1.0, 1.5);
   }
   // The checks above leave make_stretched_axis nothing to refuse; should it, its message names this axis.
-  return flow::make_stretched_axis(spec, fmt::format("{}:{}", node.source(), node.location()));
+  flow::StretchedAxis axis = flow::make_stretched_axis(spec, fmt::format("{}:{}", node.source(), node.location()));
+  if (axis.cell_count() < static_cast<std::size_t>(kMinCellsPerAxis))
+    node.fail(fmt::format("an axis of at least {} cells (this one has {})", kMinCellsPerAxis, axis.cell_count()));
+  return axis;
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <mpi.h>
+#include <petscdmda.h>
 
 #include <algorithm>
 #include <chrono>
@@ -19,6 +20,7 @@
 #include "clumpflow/core/atomic_file.hpp"
 #include "clumpflow/core/input_error.hpp"
 #include "clumpflow/core/on_root.hpp"
+#include "clumpflow/core/petsc_check.hpp"
 #include "clumpflow/core/petsc_session.hpp"
 #include "clumpflow/core/progress.hpp"
 #include "clumpflow/core/run_folder.hpp"
@@ -120,6 +122,7 @@ class Session {
       record_.ranks = ranks_;
     }
     engine_->prepare();
+    check_split_over_ranks();
     layout_ = std::make_unique<flow::StaggeredLayout>(world(), scene_.axes, scene_.periodic);
     drag_ = std::make_unique<ParticleDrag>(drag_settings(scene_.coupling.drag),
                                            drag::FluidProperties{scene_.fluid.density, scene_.fluid.kinematic_viscosity()}, engine_->templates());
@@ -153,6 +156,30 @@ class Session {
       probe_table_.open(folder_.path() / "probes.csv", options_.resume ? std::optional(record_.fluid_steps) : std::nullopt);
     });
     announce();
+  }
+
+  /// DMStag refuses a rank's share of an axis narrower than its stencil (2 cells), on that rank alone, which would leave
+  /// the others waiting: the split is found first with a DMDA of the same size (DMStag's rank grid is DMDA's, PETSc
+  /// stag3d.c), whose ownership ranges every rank sees alike, so every rank refuses it together.
+  void check_split_over_ranks() const {
+    if (ranks_ == 1) return;
+    const auto n = [&](int d) { return static_cast<PetscInt>(scene_.axes[static_cast<std::size_t>(d)].cell_count()); };
+    DM da = nullptr;
+    CLUMPFLOW_PETSC(DMDACreate3d(world(), DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DMDA_STENCIL_STAR, n(0), n(1), n(2), PETSC_DECIDE,
+                                 PETSC_DECIDE, PETSC_DECIDE, 1, 0, nullptr, nullptr, nullptr, &da));
+    CLUMPFLOW_PETSC(DMSetUp(da));
+    PetscInt parts[3] = {1, 1, 1};
+    const PetscInt* ranges[3] = {nullptr, nullptr, nullptr};
+    CLUMPFLOW_PETSC(DMDAGetInfo(da, nullptr, nullptr, nullptr, nullptr, &parts[0], &parts[1], &parts[2], nullptr, nullptr, nullptr, nullptr,
+                                nullptr, nullptr));
+    CLUMPFLOW_PETSC(DMDAGetOwnershipRanges(da, &ranges[0], &ranges[1], &ranges[2]));
+    std::string narrow;
+    for (int d = 0; d < 3 && narrow.empty(); ++d)
+      for (PetscInt r = 0; r < parts[d]; ++r)
+        if (ranges[d][r] < 2) narrow = fmt::format("{} cells along {} on {} ranks: {} on one", n(d), "xyz"[d], parts[d], ranges[d][r]);
+    CLUMPFLOW_PETSC(DMDestroy(&da));
+    if (!narrow.empty())
+      throw_input_error(scene_.file.string(), "grid", narrow, "at least 2 cells per axis on every rank (PETSc's DMStag): fewer ranks or more cells");
   }
 
   void check_resumable(const std::filesystem::path& checkpoint, const dem::EngineState& state) const {

@@ -316,6 +316,8 @@ TEST(UnresolvedScene, BadInputNamesFileLineKeyAndValue) {
               "and 'spacing' (a uniform box with stretched cells outside)"),
       refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: 0.02, cells: 10, uniform: [0, 0.01]}", "uniform",
               " (grid.x.uniform): got 'uniform', expected one of the keys low, high, cells, periodic"),
+      refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: 0.02, cells: 1}", "1",
+              " (grid.x.cells): got '1', expected a whole number >= 2"),
       refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: -0.02, cells: 10}", "-0.02",
               " (grid.x.high): got '-0.02', expected an end above low = 0 m"),
       refusal("uniform: [0, 0.04]", "uniform: [0, 0.09]", "[",
