@@ -226,6 +226,7 @@ TEST(UnresolvedScene, DefaultsOfTheOptionalKeys) {
   EXPECT_EQ(scene.output.fluid_steps_per_field_output, 0u);
   EXPECT_DOUBLE_EQ(scene.output.probe_interval, 0.005);  // the DEM snapshot interval
   EXPECT_EQ(scene.output.fluid_steps_per_probe_row, 100u);
+  EXPECT_EQ(scene.output.fluid_steps_per_snapshot, 100u);  // the snapshots on the same fluid steps
   EXPECT_FALSE(scene.output.average_start.has_value());
   EXPECT_EQ(scene.coupling.fluid_steps, 2000u);
   EXPECT_EQ(read_unresolved_scene(write_scene(scene_with("law: gidaspow", "law: di-felice", text))).coupling.drag.voidage_correction,
@@ -315,6 +316,8 @@ TEST(UnresolvedScene, BadInputNamesFileLineKeyAndValue) {
               "and 'spacing' (a uniform box with stretched cells outside)"),
       refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: 0.02, cells: 10, uniform: [0, 0.01]}", "uniform",
               " (grid.x.uniform): got 'uniform', expected one of the keys low, high, cells, periodic"),
+      refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: 0.02, cells: 1}", "1",
+              " (grid.x.cells): got '1', expected a whole number >= 2"),
       refusal("x: {low: 0, high: 0.02, cells: 10}", "x: {low: 0, high: -0.02, cells: 10}", "-0.02",
               " (grid.x.high): got '-0.02', expected an end above low = 0 m"),
       refusal("uniform: [0, 0.04]", "uniform: [0, 0.09]", "[",
