@@ -283,10 +283,10 @@ TEST(UnresolvedCli, BadInputExitsTwoAndWritesNothing) {
 // ---------------------------------------------------------------------------------------------------------------------
 // Guards.
 
-TEST(UnresolvedCli, ExplicitDragAboveItsStabilityLimitStopsAndKeepsTheLastCheckpoint) {
-  // μ = 0.5 Pa s: β = 3πμd = 4.7e-4 kg/s in a cell of ρ V_c = 6.4e-10 kg, so dt_f a ~ 7 once the sphere moves (the
-  // explicit form is stable only below 2); the sphere starts at rest (β = 0 at zero slip), so step 1 passes and is
-  // checkpointed
+TEST(UnresolvedCli, ExplicitDragAboveItsStabilityLimitStopsAtOnceWithAClearMessage) {
+  // μ = 0.5 Pa s: β = 3πμd = 4.7e-4 kg/s (Stokes, also at rest: β is its zero-slip limit) in a cell of ρ V_c =
+  // 6.4e-10 kg, so dt_f a = 3.7 from the first step, where the explicit form is stable only below 2: the run stops
+  // there, before any checkpoint, and writes a summary that says why
   const auto dir = make_temp_directory("unresolved_explicit");
   SettlingOptions options;
   options.checkpoint_interval = "1.0e-5";  // every fluid step
@@ -296,17 +296,13 @@ TEST(UnresolvedCli, ExplicitDragAboveItsStabilityLimitStopsAndKeepsTheLastCheckp
   const auto scene = write_file(dir, "explicit.yaml", text);
   const auto result = run_clumpflow(run_in(scene, dir + "/out"));
   EXPECT_EQ(result.exit_status, 1) << result.err;
-  EXPECT_NE(result.err.find("the explicit drag (coupling.implicit_drag: false) is unstable at fluid step"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("the explicit drag (coupling.implicit_drag: false) is unstable at fluid step 1"), std::string::npos) << result.err;
   EXPECT_NE(result.err.find("set coupling.implicit_drag: true"), std::string::npos) << result.err;
-  EXPECT_NE(result.err.find("the last good checkpoint is"), std::string::npos) << result.err;
+  EXPECT_NE(result.err.find("no checkpoint was written yet"), std::string::npos) << result.err;
   const auto summary = read_json(dir + "/out/summary.json");
   EXPECT_EQ(summary["status"], "diverged");
-  EXPECT_NE(summary["failure"].get<std::string>().find("exchange stiffness dt_f a = "), std::string::npos);
-  const auto failed_at = summary["fluid_steps"]["done"].get<int>();
-  EXPECT_LT(failed_at, 10);
-  EXPECT_EQ(summary["checkpoint"]["fluid_step"], failed_at - 1);  // the step before is the last good one
-  const hdf5::File checkpoint = hdf5::File::open_read_only(dir + "/out/checkpoint.h5");
-  EXPECT_EQ(checkpoint.uint64_attribute("run", "fluid_steps"), static_cast<std::uint64_t>(failed_at - 1));
+  EXPECT_NE(summary["failure"].get<std::string>().find("exchange stiffness dt_f a = 3.69"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/checkpoint.h5"));
 }
 
 }  // namespace
