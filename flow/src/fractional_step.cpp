@@ -79,7 +79,7 @@ FractionalStep::~FractionalStep() {
   KSPDestroy(&velocity_ksp_);
   MatDestroy(&helmholtz_);
   for (Vec* v : {&velocity_, &pressure_, &convection_, &convection_old_, &rhs_, &phi_, &pressure_gradient_, &face_fraction_,
-                 &continuity_source_}) VecDestroy(v);
+                 &continuity_source_, &correction_scale_, &scale_factor_}) VecDestroy(v);
 }
 
 void FractionalStep::set_fluid_fraction(Vec face_fraction, PressureForm form, Vec continuity_source) {
@@ -201,6 +201,26 @@ void FractionalStep::balance_outflow(Vec velocity) const {
   });
 }
 
+// w = Π 1/(1 + dt a) over the sources implicit in u (momentum_source.hpp): the projection's correction scale
+void FractionalStep::set_correction_scale() {
+  bool any = false;
+  for (MomentumSource* source : sources_) {
+    Vec rate = source->implicit_rate();
+    if (!rate) continue;
+    if (!correction_scale_) {
+      CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), &correction_scale_));
+      CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), &scale_factor_));
+    }
+    if (!any) CLUMPFLOW_PETSC(VecSet(correction_scale_, 1.0));
+    any = true;
+    CLUMPFLOW_PETSC(VecCopy(rate, scale_factor_));
+    CLUMPFLOW_PETSC(VecScale(scale_factor_, dt_));
+    CLUMPFLOW_PETSC(VecShift(scale_factor_, 1.0));  // 1 + dt a
+    CLUMPFLOW_PETSC(VecPointwiseDivide(correction_scale_, correction_scale_, scale_factor_));
+  }
+  if (any || correction_scale_) projection_.set_correction_scale(any ? correction_scale_ : nullptr);
+}
+
 void FractionalStep::project_and_correct(StepStats& stats) {
   CLUMPFLOW_PETSC(PetscLogStagePush(project_stage_));
   const PoissonSolveStats poisson = projection_.project(velocity_, phi_, continuity_source_);  // u = u* - G phi (/ ε)
@@ -216,6 +236,7 @@ StepStats FractionalStep::step() {
   if (!sources_.empty()) {
     CLUMPFLOW_PETSC(PetscLogStagePush(force_stage_));
     for (MomentumSource* source : sources_) source->correct_prediction(velocity_, dt_, time_);
+    set_correction_scale();
     CLUMPFLOW_PETSC(PetscLogStagePop());
   }
   project_and_correct(stats);

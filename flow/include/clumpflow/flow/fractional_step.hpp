@@ -6,6 +6,8 @@
 ///   sources  every momentum source adds dt f to the right-hand side above and may then correct u*
 ///            (momentum_source.hpp)
 ///   project  D G phi = D u*,  u^(n+1) = u* - G phi              (projection.hpp)
+///            where sources correct u* implicitly, u* <- (u* + dt b)/(1 + dt a), with w = Π 1/(1 + dt a):
+///            D w G phi = D u*,  u^(n+1) = u* - w G phi (the implicit term seen by the pressure correction too)
 ///   correct  p^(n+1) = p^n + phi / dt                          (incremental pressure; Kim & Moin 1985,
 ///            van Kan 1986)
 /// Volume-averaged flow (set_fluid_fraction; docs/unresolved.md): with a face fraction ε and a continuity source s
@@ -75,6 +77,7 @@ class FractionalStep {
   void set_boundary_rows(Vec rhs) const;
   void balance_outflow(Vec velocity) const;
   void project_and_correct(StepStats& stats);
+  void set_correction_scale();
 
   const StaggeredLayout& layout_;
   FlowBoundaries boundaries_;
@@ -85,6 +88,8 @@ class FractionalStep {
   std::vector<MomentumSource*> sources_;
   Vec face_fraction_ = nullptr;       ///< ε on the faces (volume-averaged flow), or null
   Vec continuity_source_ = nullptr;   ///< (ε^(n+1) - ε^n)/dt per cell, or null
+  Vec correction_scale_ = nullptr;    ///< w = Π 1/(1 + dt a) of the implicit sources (created by the first one)
+  Vec scale_factor_ = nullptr;        ///< scratch: 1 + dt a
   PressureForm pressure_form_ = PressureForm::fraction_weighted;
   Projection projection_;
   Mat helmholtz_ = nullptr;

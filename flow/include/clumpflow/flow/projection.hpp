@@ -9,6 +9,10 @@
 /// A): solve D ε G phi = D(ε u) + s (s a cell source, e.g. (ε^(n+1) - ε^n)/dt), then u <- u - G phi, so that
 /// D(ε u) = -s to the Poisson tolerance. In model B's form (the momentum has -∇p, not -ε∇p; Zhou et al. 2010 set I)
 /// the correction is u <- u - G phi / ε, so the operator is the constant-coefficient D G: solve D G phi = D(ε u) + s.
+/// With a correction scale w = 1/(1 + dt a) per face (set_correction_scale: a momentum source implicit in u, the
+/// particles' drag; momentum_source.hpp) the correction is u <- u - w G phi (/ ε) and the operator D (ε) w G: the
+/// velocity change the new pressure causes meets the implicit term, so a pressure gradient that balances a drag of
+/// rate a is reached in one step, not relaxed at 1/(1 + dt a) per step (docs/unresolved.md, "Projection").
 #include <petscdmstag.h>
 
 #include "clumpflow/flow/mac_operators.hpp"
@@ -42,6 +46,10 @@ class Projection {
   /// (std::invalid_argument). Collective.
   void set_face_fraction(Vec face_fraction, PressureForm form = PressureForm::fraction_weighted);
 
+  /// Sets the correction scale w (a face-DM vector, copied; finite and in (0, 1] on every face) or, with nullptr,
+  /// removes it (w = 1). Takes effect from the next project(), which then assembles D ε w G (or D w G). Collective.
+  void set_correction_scale(Vec scale);
+
   [[nodiscard]] const MacOperators& operators() const { return operators_; }
   [[nodiscard]] PressurePoisson& poisson() { return poisson_; }
 
@@ -53,7 +61,12 @@ class Projection {
   Vec gradient_ = nullptr;
   Vec fraction_ = nullptr;  ///< ε on the faces (null: constant coefficient 1)
   Vec weighted_ = nullptr;  ///< ε u
+  Vec scale_ = nullptr;     ///< w on the faces (null: 1)
+  Vec coefficient_ = nullptr;  ///< the Poisson operator's face coefficient ε w, w or ε
+  bool scaled_ = false;     ///< a scale is set
+  bool operator_stale_ = false;  ///< ε or w changed since the operator was assembled
   PressureForm form_ = PressureForm::fraction_weighted;
+  void update_operator();
 };
 
 }  // namespace clumpflow::flow

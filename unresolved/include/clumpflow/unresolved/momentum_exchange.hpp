@@ -7,7 +7,9 @@
 /// (face_cell_transfer.hpp, sphere_cell_map.hpp). The momentum equation is divided by ε (volume-averaged, both
 /// models; Zhou et al., J. Fluid Mech. 661, 2010, 482). Semi-implicit (default): after the viscous solve
 ///   u* <- (u* + dt a v̄) / (1 + dt a)                (backward Euler in the drag: stable for any dt a)
-/// explicit: u* <- u* + dt (a v̄ − a u^n), stable only while dt a < 2.
+/// explicit: u* <- u* + dt (a v̄ − a u^n), stable only while dt a < 2. The semi-implicit form reports a
+/// (implicit_rate), so the projection corrects by G phi / (1 + dt a) (flow/momentum_source.hpp): the pressure meets
+/// the drag within the step instead of relaxing towards it by 1/(1 + dt a) per step.
 #include <Eigen/Core>
 #include <petscvec.h>
 
@@ -32,6 +34,8 @@ class MomentumExchange : public flow::MomentumSource {
 
   void add_to_rhs(Vec /*rhs*/, double /*dt*/, double /*time*/) override {}
   void correct_prediction(Vec velocity, double dt, double time) override;
+  /// a_f (1/s) in the semi-implicit form, nullptr in the explicit one.
+  [[nodiscard]] Vec implicit_rate() const override { return implicit_ ? rate_faces_ : nullptr; }
 
   /// The largest dt a over the faces of the last set() (all ranks): > 2 would be unstable explicitly.
   [[nodiscard]] double stiffness(double dt) const { return dt * largest_rate_; }
