@@ -21,6 +21,10 @@ struct CoupledSolver::SphereSamples {
   std::vector<Eigen::Vector3d> velocity, gradient;  // per sphere: u_s, ∇p_s / ρ
   std::vector<double> fraction;                     // ε_s
   std::vector<double> packed;                       // 7 per sphere, for the sum over ranks
+  // model A's pressure force: the solid volume per owned cell, and face scratch (S_f, a zero vector spread, ε_f)
+  std::vector<double> cell_solid;
+  std::vector<Eigen::Vector3d> zero_vectors;
+  Vec face_solid = nullptr, face_vectors = nullptr, face_fraction = nullptr;
 };
 
 namespace {
@@ -72,6 +76,7 @@ CoupledSolver::CoupledSolver(const flow::StaggeredLayout& layout, const flow::Fl
 
 CoupledSolver::~CoupledSolver() {
   for (Vec* v : {&fraction_, &previous_fraction_, &continuity_, &face_fraction_, &gradient_}) VecDestroy(v);
+  for (Vec* v : {&samples_->face_solid, &samples_->face_vectors, &samples_->face_fraction}) VecDestroy(v);
 }
 
 void CoupledSolver::rebuild_footprints() {
@@ -88,10 +93,44 @@ FluidFractionReport CoupledSolver::start() {
   return fraction_model_.compute(footprints_, sphere_volumes_, fraction_);
 }
 
+// Model A's pressure force on the particles as the transpose of the fluid's: the particles take −(1 − ε_f) ΔV_f ∇p_f
+// at face f in all, as the fluid takes −ε_f ΔV_f ∇p_f, so the two add up to −ΔV_f ∇p_f and the mixture's pressure
+// forces telescope to the boundary pressures. Sampled through the cells as the velocity is, the spheres would take
+// −S_f ∇p_f with S_f = Σ_c σ_cf Σ_s w_sc V_s, the transpose spread of their volumes; that is (1 − ε_f) ΔV_f at an
+// interior face of a uniform grid, but at the first face inside a boundary S_f holds a cell and a half (the boundary
+// cell gives it all of its solid, σ = 1) over ΔV_f = one centre spacing. So G p_f is scaled by
+// r_f = (1 − ε_f) ΔV_f / S_f (1 where S_f = 0) before it is sampled.
+void CoupledSolver::scale_pressure_gradient(SphereSamples& out) const {
+  const std::size_t cells = footprints_.owned_cell_count();
+  out.cell_solid.assign(cells, 0.0);
+  out.zero_vectors.assign(cells, Eigen::Vector3d::Zero());
+  for (std::size_t s = 0; s < footprints_.sphere_count(); ++s) {
+    for (const CellShare& share : footprints_.shares(s)) out.cell_solid[share.cell] += share.weight * sphere_volumes_[s];
+  }
+  for (Vec* v : {&out.face_solid, &out.face_vectors, &out.face_fraction}) {
+    if (!*v) CLUMPFLOW_PETSC(DMCreateGlobalVector(layout_.face_dm(), v));
+  }
+  transfer_.to_faces(out.cell_solid, out.zero_vectors, out.face_solid, out.face_vectors);  // S_f
+  transfer_.face_fraction(fraction_, out.face_fraction);                                  // ε_f of ε^n
+  const flow::StagArrayRead solid(layout_.face_dm(), out.face_solid);
+  const flow::StagArrayRead eps(layout_.face_dm(), out.face_fraction);
+  const flow::StagArrayWrite gradient(layout_.face_dm(), gradient_);
+  for (int d = 0; d < 3; ++d) {
+    const PetscInt slot = layout_.face_slot(d);
+    flow::for_each_owned_face(layout_, d, [&](const flow::Index3& f) {
+      const double held = solid.get()[f[2]][f[1]][f[0]][slot];
+      if (flow::is_boundary_face(layout_, d, f) || !(held > 0.0)) return;  // S_f = 0 there: no sphere samples it
+      const double volume = layout_.face_area(d, f) * layout_.centre_spacing(d, f[static_cast<std::size_t>(d)]);
+      gradient.get()[f[2]][f[1]][f[0]][slot] *= (1.0 - eps.get()[f[2]][f[1]][f[0]][slot]) * volume / held;
+    });
+  }
+}
+
 // Σ_c w_sc X_c at every sphere, added over the ranks, divided by the weight inside the domain
 void CoupledSolver::sample(SphereSamples& out) const {
   transfer_.to_cells(fluid_->velocity(), out.cell_velocity);
   operators_.gradient(fluid_->pressure(), gradient_);  // G p (per unit density)
+  if (settings_.model == MomentumModel::A) scale_pressure_gradient(out);  // r_f G p: the transpose of the fluid's share
   transfer_.to_cells(gradient_, out.cell_gradient);
   out.cell_fraction.resize(out.cell_velocity.size());
   {

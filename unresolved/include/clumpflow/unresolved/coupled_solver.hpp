@@ -81,6 +81,7 @@ class CoupledSolver {
   struct SphereSamples;
   void rebuild_footprints();
   void sample(SphereSamples& out) const;
+  void scale_pressure_gradient(SphereSamples& out) const;
   void set_particle_forces(const SphereSamples& samples);
   void spread_exchange(ExchangeBalance& balance);
 
