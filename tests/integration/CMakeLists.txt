@@ -16,3 +16,10 @@ clumpflow_add_gtest(ibm_physics_tests integration
   PROPERTIES TIMEOUT 400)
 target_compile_definitions(ibm_physics_tests PRIVATE CLUMPFLOW_BINARY="$<TARGET_FILE:clumpflow>")
 add_dependencies(ibm_physics_tests clumpflow)
+
+# The coupled CFD-DEM solver on a small poured bed (label integration): Ergun's pressure drop below minimum
+# fluidisation and the bed's buoyant weight above it (unresolved_bed_test.cpp, docs/validation.md "Unresolved CFD-DEM").
+clumpflow_add_gtest(unresolved_physics_tests integration PETSC_MAIN
+  SOURCES unresolved_bed_test.cpp
+  LIBS clumpflow::unresolved clumpflow::dem_engine
+  PROPERTIES TIMEOUT 300)

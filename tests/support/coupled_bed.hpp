@@ -18,6 +18,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "clumpflow/core/scene_node.hpp"
@@ -141,6 +142,13 @@ inline double between_planes(const flow::StaggeredLayout& layout, const std::vec
   return sum / (z1 - z0);
 }
 
+/// Planes at cell centres along z: `below` cells above the floor (z = 0) and at least `margin` cells under `top`.
+inline std::pair<double, double> interior_planes(const flow::StaggeredLayout& layout, double top, int below, int margin) {
+  PetscInt k = below;
+  while (k + 1 < layout.cells(2) && layout.centre(2, k + 1) <= top - margin * layout.cell_width(2, k + 1)) ++k;
+  return {layout.centre(2, below), layout.centre(2, k)};
+}
+
 /// Ergun (1952): ΔP/L = 150 μ (1−ε)² U/(ε³ d²) + 1.75 ρ (1−ε) U²/(ε³ d), Pa/m.
 inline double ergun_gradient(double mu, double rho, double d, double eps, double u) {
   const double solid = 1.0 - eps, e3 = eps * eps * eps;
@@ -232,6 +240,7 @@ struct RunResult {
   double length = 0.0;         ///< m, high − low
   double drift = 0.0;          ///< (ΔP of the window's second half − first half) / ΔP
   double fastest = 0.0;        ///< m/s, the fastest particle at the end
+  double mean_speed = 0.0;     ///< m/s, the particles' mean speed at the end
   double top = 0.0;            ///< m, the highest sphere top at the end
   double worst_balance = 0.0;  ///< max |Σ on fluid + Σ on particles| / |Σ on particles| over the steps
   /// Pa: the fluid's vertical force on the particles less their buoyancy, Σ_p F_fluid,z − ρ g Σ V_p, over the
@@ -306,6 +315,7 @@ inline RunResult run_bed(Bed& bed, const RunSpec& run) {
   r.layer_pressure = layer_means(bed.layout(), solver.fluid().pressure());
   for (double& p : r.layer_pressure) p *= b.fluid_density;
   r.fastest = bed.fastest();
+  for (const auto& v : bed.engine().particles().velocity) r.mean_speed += v.norm() / static_cast<double>(bed.engine().particles().size());
   r.top = bed.top();
   r.wall_seconds = wall_seconds_since(wall_start);
   r.cpu_seconds = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
