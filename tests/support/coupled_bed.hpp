@@ -47,6 +47,7 @@ struct BedSpec {
   int floor_cells = 0;
   int cells_z = 20;              ///< fluid cells along z
   double pour_height = 0.05;     ///< m, the insertion region's height above the floor
+  double wall_height = 0.0;      ///< m, the DEM box's height above the floor (open on top); 0: pour_height + 1 cm
   double youngs_modulus = 5e6;   ///< Pa, the particles' (CFDEMcoupling's tutorials: 5e6, ν 0.45, e 0.3, μ 0.5)
   double poisson_ratio = 0.45;
   double restitution = 0.3;
@@ -86,7 +87,7 @@ inline std::string bed_scene_text(const BedSpec& b) {
   }
   s << "  walls:\n"
     << "    box: {type: box, low: [0, 0, " << floor << "], high: [" << b.width << ", " << b.width << ", "
-    << floor + b.pour_height + 0.01 << "], open: [z+], material: wall}\n"
+    << floor + (b.wall_height > 0.0 ? b.wall_height : b.pour_height + 0.01) << "], open: [z+], material: wall}\n"
     << "  insertion:\n"
     << "    - {template: grain, count: " << b.particles << ", seed: " << b.seed << ", region: {low: [0, 0, " << floor
     << "], high: [" << b.width << ", " << b.width << ", " << floor + b.pour_height << "]}}\n"

@@ -14,6 +14,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+
+#include "clumpflow/drag/voidage.hpp"
 
 #include "coupled_bed.hpp"
 
@@ -36,7 +39,7 @@ TEST(UnresolvedBed, PackedBedFollowsErgun) {
   const auto start = std::chrono::steady_clock::now();
   const bed_test::BedSpec spec = ergun_bed();
   bed_test::Bed bed(spec);
-  const double poured = bed.pour(0.15, 1.0, 2e-3);
+  const double poured = bed.pour(0.4, 1.0, 2e-3);
   const double top = bed.top();
   const auto [low, high] = bed_test::interior_planes(bed.layout(), top, 2, 2);
   std::printf("[ measured ] %zu spheres poured for %.2f s (%.0f s wall): top %.2f mm, planes %.2f and %.2f mm, buoyant weight %.2f Pa\n",
@@ -71,7 +74,17 @@ TEST(UnresolvedBed, PackedBedFollowsErgun) {
                   c.name, u, r.pressure_drop, 1e3 * r.length, r.fraction, r.gradient(), ergun, 100.0 * error, r.drift, r.mean_speed,
                   1e3 * (r.top - top), r.wall_seconds, r.cpu_seconds);
       EXPECT_TRUE(std::isfinite(r.pressure_drop));
-      EXPECT_LT(std::abs(r.drift), 1e-3) << "not steady";
+      if (c.law == DragLaw::di_felice) {
+        // the law's own packed-bed gradient at this ε (model A: ε ∇p = n F), n = (1 − ε)/V_p, F at the interstitial
+        // slip U/ε: Di Felice's drag is not Ergun's, 17.3 (1 − ε) μ U/(d² ε^4.7) against 150 (1 − ε)² μ U/(ε³ d²) in
+        // the Stokes limit
+        const auto f = drag::di_felice_sphere_force({spec.fluid_density, spec.viscosity / spec.fluid_density}, spec.diameter,
+                                                    Eigen::Vector3d(0.0, 0.0, u / r.fraction), r.fraction);
+        const double own = (1.0 - r.fraction) / (std::numbers::pi * std::pow(spec.diameter, 3) / 6.0) * f.force.z() / r.fraction;
+        std::printf("[ measured ]   di-felice's own packed-bed gradient %.1f Pa/m = %.4f x Ergun; measured %+.2f %% from it\n", own,
+                    own / ergun, 100.0 * (r.gradient() / own - 1.0));
+      }
+      EXPECT_LT(std::abs(r.drift), 1e-2) << "not steady";  // 1 % of ΔP: a change of ε by 0.001
       EXPECT_LT(r.mean_speed, 1e-3) << "the bed moves: not packed";
       EXPECT_LT(std::abs(r.top - top), 0.1 * spec.diameter) << "the bed lifts";
       EXPECT_LT(r.worst_balance, 1e-10);
@@ -84,7 +97,9 @@ TEST(UnresolvedBed, PackedBedFollowsErgun) {
       if (c.model == MomentumModel::B) {
         const double a = drop_a.at(i);
         std::printf("[ measured ]   model B / model A pressure drop at U = %.3f: %.5f\n", u, r.pressure_drop / a);
-        EXPECT_NEAR(r.pressure_drop / a, 1.0, 0.01) << "the same steady pressure drop in both models";
+        // 2 %: B's fluid takes Σ w β_s/ε_s with each sphere's own ε_s, A's Σ w β_s over the face's ε_f; the two differ by
+        // the spread of ε over a face's spheres (the small bed: 1.4 %)
+        EXPECT_NEAR(r.pressure_drop / a, 1.0, 0.02) << "the same steady pressure drop in both models";
       }
     }
   }
@@ -95,7 +110,7 @@ TEST(UnresolvedBed, FluidisedBedCarriesItsWeight) {
   const auto start = std::chrono::steady_clock::now();
   const bed_test::BedSpec spec = ergun_bed();
   bed_test::Bed bed(spec);
-  const double poured = bed.pour(0.15, 1.0, 2e-3);
+  const double poured = bed.pour(0.4, 1.0, 2e-3);
   const double top = bed.top();
   const auto [inside_low, inside_high] = bed_test::interior_planes(bed.layout(), top, 2, 2);
   const flow::StaggeredLayout& layout = bed.layout();
@@ -167,5 +182,55 @@ TEST(UnresolvedBed, FluidisedBedCarriesItsWeight) {
   // the plateau's (2 %) add up in U_mf. The interior ε_mf alone ignores the looser floor and surface layers (its
   // crossover is lower), and Wen & Yu's correlation stands for beds near ε_mf = 0.4, tighter than this poured one
   EXPECT_NEAR(u_mf / layered_mf, 1.0, 0.05);
+  std::printf("[ measured ] test wall time %.0f s\n", since(start));
+}
+
+// A bed of torus clumps (studies/clumps/torus_12spheres.txt: 12 spheres of d = 2 mm on a ring of radius 3 mm,
+// d_V = 4.47 mm, random orientations) with the Lohse–Palzer law, model A, 300 tori in a 40 mm box (9 clump
+// diameters), cells of 5 mm, frictionless walls. Above minimum fluidisation (about 0.8 m/s) the bed slugs; the
+// pressure drop over 0.8 s is 3–5 % under the buoyant weight, and the box's floor holds the rest (the tori resting
+// on it between slugs: the walls' column). Asserted: within [0.9, 1.02] of the weight, and the fluid's force plus the
+// walls' equal to the weight within 2 % (the momentum balance, the particles' acceleration left out).
+TEST(UnresolvedBed, FluidisedTorusBedCarriesMostOfItsWeight) {
+  const auto start = std::chrono::steady_clock::now();
+  bed_test::BedSpec spec;
+  spec.clump_file = std::string(CLUMPFLOW_SOURCE_DIR) + "/studies/clumps/torus_12spheres.txt";
+  spec.particles = 300;
+  spec.width = 0.04;
+  spec.cell = 5e-3;
+  spec.cells_z = 30;  // 150 mm: room for the slugs
+  spec.pour_height = 0.12;
+  spec.wall_height = 0.15;
+  spec.dem_step = 2e-5;  // the 1 mm spheres of the tori: twice the Rayleigh time of the 0.5 mm ones
+  spec.interval = 25;
+  spec.wall_friction = 0.0;  // frictional walls hold arches of tori in so narrow a column (docs/validation.md)
+  bed_test::Bed bed(spec);
+  const double poured = bed.pour(0.25, 1.5, 2e-3);
+  const double top = bed.top();
+  const flow::StaggeredLayout& layout = bed.layout();
+  const double low = layout.centre(2, 0), high = layout.centre(2, layout.cells(2) - 1);
+  const double weight = bed.buoyant_weight_per_area();
+  std::printf("[ measured ] %zu tori (%zu spheres) poured for %.2f s (%.0f s wall): top %.2f mm, buoyant weight %.3f Pa\n", spec.particles,
+              12 * spec.particles, poured, since(start), 1e3 * top, weight);
+  std::printf("[ measured ] U (m/s)  dP (Pa)   dP/weight  drift     top (mm)  fluid lift/A (Pa)  walls/A (Pa)  run (s)  wall s  cpu s\n");
+  for (const double u : {0.4, 0.8, 1.0, 1.2}) {
+    bed_test::RunSpec run;
+    run.velocity = u;
+    run.law = DragLaw::lohse_palzer;
+    run.duration = u < 0.5 ? 0.3 : 1.0;
+    run.average = u < 0.5 ? 0.15 : 0.8;
+    run.low = low;
+    run.high = high;
+    const bed_test::RunResult r = bed_test::run_bed(bed, run);
+    std::printf("[ measured ] %.3f    %8.3f  %.4f     %+.1e  %6.2f    %8.3f           %7.3f       %.1f      %5.1f  %5.1f\n", u, r.pressure_drop,
+                r.pressure_drop / weight, r.drift, 1e3 * r.top, r.lift_per_area, r.wall_support_per_area, run.duration, r.wall_seconds,
+                r.cpu_seconds);
+    EXPECT_TRUE(std::isfinite(r.pressure_drop));
+    if (u > 0.9) {
+      EXPECT_GT(r.pressure_drop / weight, 0.9);
+      EXPECT_LT(r.pressure_drop / weight, 1.02);
+      EXPECT_NEAR((r.lift_per_area + r.wall_support_per_area) / weight, 1.0, 0.02);
+    }
+  }
   std::printf("[ measured ] test wall time %.0f s\n", since(start));
 }
