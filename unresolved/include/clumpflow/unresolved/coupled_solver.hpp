@@ -3,7 +3,9 @@
 /// @brief One coupled CFD-DEM step (docs/unresolved.md, "Coupling step"), from t^n to t^(n+1) = t^n + Δt_f:
 ///   sample    u_f, ε and ∇p at every sphere with the footprints W^n (sphere_cell_map.hpp, face_cell_transfer.hpp)
 ///   drag      β_s per sphere from the drag law (particle_drag.hpp); model B divides it by ε_s
-///   particles F = Σ β_s (u_s − v − ω × r_s) − (A) Σ V_s ∇p_s − ρ V g, linear in (v, ω) and frozen over the interval
+///   particles F = Σ β_s (u_s − v − ω × r_s) − (A) Σ V_s ∇p_s − ρ V g, linear in (v, ω) and frozen over the interval;
+///             model A's ∇p_s from G p scaled per face so the particles take −(1 − ε_f) ΔV_f ∇p_f in all (the
+///             transpose of the fluid's −ε_f ΔV_f ∇p_f)
 ///   dem       Δt_f/Δt_DEM sub-steps, the drag re-evaluated with the current (v, ω) in implicit half kicks
 ///   fraction  W^(n+1), ε^(n+1) and the continuity source (ε^(n+1) − ε^n)/Δt_f
 ///   exchange  K = Σ w β_s, M = Σ w β_s (v + ω × r_s) with W^(n+1) and the particles at t^(n+1), to the faces
