@@ -25,3 +25,10 @@ clumpflow_add_gtest(unresolved_cli_tests integration
   PROPERTIES TIMEOUT 300)
 target_compile_definitions(unresolved_cli_tests PRIVATE CLUMPFLOW_BINARY="$<TARGET_FILE:clumpflow>")
 add_dependencies(unresolved_cli_tests clumpflow)
+
+# The coupled CFD-DEM solver on a small poured bed (label integration): Ergun's pressure drop below minimum
+# fluidisation and the bed's buoyant weight above it (unresolved_bed_test.cpp, docs/validation.md "Unresolved CFD-DEM").
+clumpflow_add_gtest(unresolved_physics_tests integration PETSC_MAIN
+  SOURCES unresolved_bed_test.cpp
+  LIBS clumpflow::unresolved clumpflow::dem_engine
+  PROPERTIES TIMEOUT 300)
