@@ -44,7 +44,8 @@ clumpflow_add_gtest(dem_validation_tests validation
 
 # The coupled CFD-DEM solver on CFDEMcoupling's ErgunTestMPI bed (10 000 spheres): Ergun's pressure drop in the packed
 # bed (models A and B, gidaspow; di-felice reported) and the fluidisation curve, its plateau at the bed's buoyant
-# weight and U_mf (docs/validation.md, "Unresolved CFD-DEM"; minutes each on one core).
+# weight and U_mf, a bed of torus clumps, the packed bed's error against run time (docs/validation.md, "Unresolved
+# CFD-DEM"; 1-5 minutes each on one core).
 clumpflow_add_gtest(unresolved_validation_tests validation PETSC_MAIN
   SOURCES unresolved_bed_validation.cpp
   LIBS clumpflow::unresolved clumpflow::dem_engine

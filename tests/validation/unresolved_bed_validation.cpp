@@ -8,7 +8,10 @@
 //     between them, gidaspow in models A and B (5 %), di-felice in model A (reported).
 //   FluidisedBedCarriesItsWeight: U from 2 to 30 mm/s in turn, the bed's whole pressure drop; above minimum
 //     fluidisation it is the buoyant weight (ρ_p − ρ) g Σ V_p / A (2 %); U_mf where the packed line meets the plateau,
-//     against Ergun's crossover at the packed bed's fluid fraction (10 %) and Wen & Yu (reported).
+//     against Ergun's crossover over the packed bed's measured fluid-fraction layers (5 %), at its interior ε and
+//     Wen & Yu's (reported).
+//   FluidisedTorusBedCarriesMostOfItsWeight: 300 torus clumps, lohse-palzer (see there).
+//   PackedBedErrorAgainstRunTime: the packed bed's error for three grids and three coupling intervals.
 // Label validation; each test prints its table and the wall and processor time of every run.
 #include <gtest/gtest.h>
 
@@ -230,6 +233,49 @@ TEST(UnresolvedBed, FluidisedTorusBedCarriesMostOfItsWeight) {
       EXPECT_GT(r.pressure_drop / weight, 0.85);
       EXPECT_LT(r.pressure_drop / weight, 1.02);
       EXPECT_NEAR((r.lift_per_area + r.wall_support_per_area) / weight, 1.0, 0.02);
+    }
+  }
+  std::printf("[ measured ] test wall time %.0f s\n", since(start));
+}
+
+// Error against run time: the packed bed's pressure gradient at U = 4 mm/s (gidaspow, model A) between the fixed
+// planes 6.25 and 18.75 mm, for three fluid grids (cells of 2.5, 3.33 and 5 mm: 2.5, 3.3 and 5 d) and three coupling
+// intervals (10, 50 and 100 DEM steps per fluid step) on the same poured bed. Reported; the 2.5 mm rows within 5 %.
+TEST(UnresolvedBed, PackedBedErrorAgainstRunTime) {
+  const auto start = std::chrono::steady_clock::now();
+  const bed_test::BedSpec spec = ergun_bed();
+  bed_test::Bed poured_bed(spec);
+  poured_bed.pour(0.4, 1.0, 2e-3);
+  const dem::EngineState settled = poured_bed.engine().export_state();
+  const double top = poured_bed.top();
+  std::printf("[ measured ] poured (%.0f s wall): top %.2f mm\n", since(start), 1e3 * top);
+  std::printf("[ measured ] cell (mm)  interval  fluid dt (s)  eps     dP/L (Pa/m)  Ergun (Pa/m)  error     wall s  cpu s\n");
+  struct Grid {
+    double cell;
+    int cells_z;
+    int interval;
+  };
+  for (const Grid g : {Grid{2.5e-3, 20, 10}, Grid{2.5e-3, 20, 50}, Grid{2.5e-3, 20, 100}, Grid{0.02 / 6.0, 15, 50}, Grid{5e-3, 10, 50}}) {
+    bed_test::BedSpec s = spec;
+    s.cell = g.cell;
+    s.cells_z = g.cells_z;
+    s.interval = g.interval;
+    bed_test::Bed bed(s);  // the same DEM scene: the poured state restores into it
+    bed.engine().restore_state(settled);
+    bed_test::RunSpec run;
+    run.velocity = 0.004;
+    run.duration = 0.05;
+    run.average = 0.02;
+    run.low = 6.25e-3;
+    run.high = 18.75e-3;
+    const bed_test::RunResult r = bed_test::run_bed(bed, run);
+    const double ergun = bed_test::ergun_gradient(spec.viscosity, spec.fluid_density, spec.diameter, r.fraction, run.velocity);
+    const double error = r.gradient() / ergun - 1.0;
+    std::printf("[ measured ] %.2f      %3d       %.0e         %.4f  %11.1f  %12.1f  %+7.2f %%  %5.1f  %5.1f\n", 1e3 * g.cell, g.interval,
+                g.interval * spec.dem_step, r.fraction, r.gradient(), ergun, 100.0 * error, r.wall_seconds, r.cpu_seconds);
+    EXPECT_TRUE(std::isfinite(error));
+    if (g.cell == 2.5e-3) {
+      EXPECT_LT(std::abs(error), 0.05);
     }
   }
   std::printf("[ measured ] test wall time %.0f s\n", since(start));
