@@ -34,7 +34,7 @@ void read_drag(const SceneNode& node, DragSpec& drag) {
     for (const char* key : {"voidage_correction", "convention"})
       if (const auto given = node.optional(key))
         given->fail(fmt::format("no '{}' with law gidaspow (its dependence on ε is Ergun's and Wen-Yu's own)", key));
-    drag.voidage_correction = false;
+    drag.voidage_correction = true;  // a voidage law: its ε dependence is always applied (particle_drag.hpp)
   } else if (drag.law == DragLaw::di_felice) {
     if (const auto given = node.optional("voidage_correction"); given && !given->as_bool())
       given->fail("true or nothing (di-felice is Dallavalle's drag times Di Felice's voidage factor)");

@@ -215,7 +215,7 @@ TEST(UnresolvedScene, DefaultsOfTheOptionalKeys) {
   EXPECT_EQ(scene.coupling.interval, 10);
   EXPECT_TRUE(scene.coupling.implicit_drag);
   EXPECT_EQ(scene.coupling.drag.law, DragLaw::gidaspow);
-  EXPECT_FALSE(scene.coupling.drag.voidage_correction);  // Ergun / Wen-Yu carry their own ε dependence
+  EXPECT_TRUE(scene.coupling.drag.voidage_correction);  // Ergun / Wen-Yu carry their own ε dependence, always applied
   EXPECT_FALSE(scene.coupling.drag.coefficients.has_value());
   EXPECT_EQ(scene.coupling.drag.weights, drag::WeightCoefficients::table1());
   EXPECT_EQ(scene.coupling.voidage.method, VoidageMethod::divided);

@@ -39,8 +39,8 @@ struct FluidSpec {
 struct DragSpec {
   DragLaw law = DragLaw::lohse_palzer;
   /// Di Felice's factor ε^(2−χ) (or ε^(1−χ), `convention`) on a single-particle law (lohse-palzer, holzer-sommerfeld,
-  /// schiller-naumann); always true for di-felice (the factor is the law), false for gidaspow (its ε dependence is
-  /// Ergun's and Wen–Yu's own).
+  /// schiller-naumann); always true for the voidage laws, di-felice (the factor is the law) and gidaspow (its ε
+  /// dependence is Ergun's and Wen–Yu's own, always applied).
   bool voidage_correction = true;
   drag::VoidageConvention convention = drag::VoidageConvention::di_felice_1994;
   /// lohse-palzer only: a WeightCoefficients YAML file (keys A..P); none: Table 1 of Lohse & Palzer 2019.
