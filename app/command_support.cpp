@@ -73,15 +73,15 @@ void record_command_line(int argc, char** argv) {
 
 const std::string& command_line() { return recorded_command_line(); }
 
-void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet) {
-  command.add_option("-o,--output", output, "Output folder (default: <scene folder>/<scene name>_output)");
-  auto* resume_flag = command.add_flag("--resume", resume, "Continue from checkpoint.h5 in the output folder");
-  auto* overwrite_flag = command.add_flag("--overwrite", overwrite, "Replace a previous run in the output folder");
+void add_run_options(CLI::App& command, RunCommandOptions& options) {
+  command.add_option("-o,--output", options.output, "Output folder (default: <scene folder>/<scene name>_output)");
+  auto* resume_flag = command.add_flag("--resume", options.resume, "Continue from checkpoint.h5 in the output folder");
+  auto* overwrite_flag = command.add_flag("--overwrite", options.overwrite, "Replace a previous run in the output folder");
   resume_flag->excludes(overwrite_flag);
-  auto* interval = command.add_option("--progress-interval", progress_interval, "Seconds of wall time between progress lines on stderr (0: none)")
+  auto* interval = command.add_option("--progress-interval", options.progress_interval, "Seconds of wall time between progress lines on stderr (0: none)")
                        ->check(finite_number(0.0))
                        ->capture_default_str();
-  command.add_flag("--quiet", quiet, "No progress lines on stderr")->excludes(interval);
+  command.add_flag("--quiet", options.quiet, "No progress lines on stderr")->excludes(interval);
 }
 
 nlohmann::json to_json(const Eigen::Vector3d& vector) { return nlohmann::json::array({vector.x(), vector.y(), vector.z()}); }

@@ -36,9 +36,19 @@ double require_reynolds(const std::string& option, double value);
 void record_command_line(int argc, char** argv);
 [[nodiscard]] const std::string& command_line();
 
+/// What every run command (`dem`, `ibm`, `unresolved`) reads: its scene and the shared run options.
+struct RunCommandOptions {
+  std::string scene;
+  std::string output;
+  bool resume = false;
+  bool overwrite = false;
+  double progress_interval = 2.0;  ///< s of wall time between progress lines
+  bool quiet = false;
+};
+
 /// The options every run command shares (docs/cli.md, "Runs"): -o/--output, --resume and --overwrite (exclusive),
 /// --progress-interval SECONDS and --quiet (exclusive).
-void add_run_options(CLI::App& command, std::string& output, bool& resume, bool& overwrite, double& progress_interval, bool& quiet);
+void add_run_options(CLI::App& command, RunCommandOptions& options);
 
 [[nodiscard]] nlohmann::json to_json(const Eigen::Vector3d& vector);
 [[nodiscard]] nlohmann::json to_json(const Eigen::Matrix3d& matrix);

@@ -11,18 +11,10 @@
 namespace clumpflow::app {
 
 Command register_dem(CLI::App& app) {
-  struct Options {
-    std::string scene;
-    std::string output;
-    bool resume = false;
-    bool overwrite = false;
-    double progress_interval = 2.0;
-    bool quiet = false;
-  };
-  auto options = std::make_shared<Options>();
+  auto options = std::make_shared<RunCommandOptions>();
   auto* command = app.add_subcommand("dem", "Run a DEM scene: snapshots (HDF5 + XDMF), checkpoints, summary.json");
   command->add_option("scene", options->scene, "Scene file (YAML; docs/dem_scene.md)")->required();
-  add_run_options(*command, options->output, options->resume, options->overwrite, options->progress_interval, options->quiet);
+  add_run_options(*command, *options);
   return {command, [options] {
             dem_run::RunOptions run;
             run.scene_file = options->scene;

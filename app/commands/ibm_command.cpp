@@ -16,16 +16,8 @@
 namespace clumpflow::app {
 namespace {
 
-struct IbmCommandOptions {
-  std::string scene;
-  std::string output;
-  bool quiet = false;
-  bool resume = false;
-  bool overwrite = false;
-  double progress_interval = 5.0;
-};
 
-int run_ibm_command(const IbmCommandOptions& options, const std::vector<std::string>& extras) {
+int run_ibm_command(const RunCommandOptions& options, const std::vector<std::string>& extras) {
   const auto root = SceneNode::load_file(options.scene);
   const auto scene = ibm::read_ibm_scene(root);
   const PetscSession petsc(extras);
@@ -43,10 +35,11 @@ int run_ibm_command(const IbmCommandOptions& options, const std::vector<std::str
 }  // namespace
 
 Command register_ibm(CLI::App& app) {
-  auto options = std::make_shared<IbmCommandOptions>();
+  auto options = std::make_shared<RunCommandOptions>();
+  options->progress_interval = 5.0;  // resolved runs are long: fewer progress lines
   auto* command = app.add_subcommand("ibm", "Resolved drag of a fixed body (immersed boundary, PETSc); extra -options go to PETSc");
   command->add_option("scene", options->scene, "Scene file (YAML; docs/ibm_scene.md)")->required()->check(CLI::ExistingFile);
-  add_run_options(*command, options->output, options->resume, options->overwrite, options->progress_interval, options->quiet);
+  add_run_options(*command, *options);
   command->allow_extras();
   return {command, [options, command] { return run_ibm_command(*options, command->remaining()); }};
 }

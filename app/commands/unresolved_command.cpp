@@ -13,16 +13,8 @@
 namespace clumpflow::app {
 namespace {
 
-struct UnresolvedCommandOptions {
-  std::string scene;
-  std::string output;
-  bool quiet = false;
-  bool resume = false;
-  bool overwrite = false;
-  double progress_interval = 2.0;
-};
 
-int run_unresolved_command(const UnresolvedCommandOptions& options, const std::vector<std::string>& extras) {
+int run_unresolved_command(const RunCommandOptions& options, const std::vector<std::string>& extras) {
   const auto scene = unresolved::read_unresolved_scene(options.scene);  // every key checked before PETSc starts
   const PetscSession petsc(extras);
   unresolved::UnresolvedRunOptions run;
@@ -38,11 +30,11 @@ int run_unresolved_command(const UnresolvedCommandOptions& options, const std::v
 }  // namespace
 
 Command register_unresolved(CLI::App& app) {
-  auto options = std::make_shared<UnresolvedCommandOptions>();
+  auto options = std::make_shared<RunCommandOptions>();
   auto* command = app.add_subcommand(
       "unresolved", "Run a CFD-DEM scene (volume-averaged fluid, DEM clumps): fields, snapshots, probes, checkpoints, summary.json; extra -options go to PETSc");
   command->add_option("scene", options->scene, "Scene file (YAML; docs/unresolved_scene.md)")->required()->check(CLI::ExistingFile);
-  add_run_options(*command, options->output, options->resume, options->overwrite, options->progress_interval, options->quiet);
+  add_run_options(*command, *options);
   command->allow_extras();
   return {command, [options, command] { return run_unresolved_command(*options, command->remaining()); }};
 }
